@@ -1,0 +1,149 @@
+//! The experiment configuration file (`configs/paper.toml`): one schema read
+//! by Rust and, through the bindings, by the Python driver. Every table is
+//! optional and defaults to the paper's set-up; unknown keys are refused.
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use crate::control::{ItsmcParams, PpItsmcParams};
+use crate::error::{check_vector, rule, Error, Result};
+use crate::plant::EffectsConfig;
+use crate::trajectory::PaperPath;
+
+/// Timing and initial state of a run (the paper leaves them open).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RunConfig {
+    /// Episode length, s.
+    pub duration: f64,
+    /// Simulation (and control) step, s.
+    pub dt: f64,
+    /// Transient excluded from the steady-state metrics, s.
+    pub transient: f64,
+    /// q(0) - q_d(0), rad.
+    pub q0_offset: Vec<f64>,
+    /// q'(0), rad/s.
+    pub qd0: Vec<f64>,
+}
+
+impl Default for RunConfig {
+    fn default() -> Self {
+        RunConfig {
+            duration: 20.0,
+            dt: 0.001,
+            transient: 2.0,
+            q0_offset: vec![0.2, -0.1, 0.15],
+            qd0: vec![0.0, 0.0, 0.0],
+        }
+    }
+}
+
+/// The plant's model: which MJCF (for MuJoCo) and how its links are scaled.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ModelConfig {
+    /// MJCF file of the plant, relative to the repository root or absolute;
+    /// `None` is `models/arm3dof/arm3dof.xml`.
+    pub mjcf: Option<String>,
+    /// Nominal-model TOML (`None`: the built-in arm).
+    pub nominal: Option<String>,
+    /// Every link's mass and inertia times this in the plant (paper: 1.3).
+    pub mass_scale: f64,
+}
+
+impl Default for ModelConfig {
+    fn default() -> Self {
+        ModelConfig {
+            mjcf: None,
+            nominal: None,
+            mass_scale: 1.3,
+        }
+    }
+}
+
+/// A whole experiment.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ExperimentConfig {
+    /// Timing and initial state.
+    pub run: RunConfig,
+    /// Plant model and uncertainty.
+    pub model: ModelConfig,
+    /// Friction and disturbance.
+    pub plant: EffectsConfig,
+    /// The Cartesian path (eq. 27).
+    pub path: PaperPath,
+    /// Baseline gains (Table I).
+    pub itsmc: ItsmcParams,
+    /// PP-ITSMC gains (Table I).
+    pub pp_itsmc: PpItsmcParams,
+}
+
+impl ExperimentConfig {
+    /// Parses and validates TOML text for an arm of `n` joints.
+    pub fn from_toml_str(text: &str, source_name: &str, n: usize) -> Result<Self> {
+        let cfg: ExperimentConfig = toml::from_str(text).map_err(|e| Error::Toml {
+            source_name: source_name.to_string(),
+            message: e.to_string(),
+        })?;
+        cfg.validate(n)?;
+        Ok(cfg)
+    }
+
+    /// Reads and validates a TOML file.
+    pub fn from_toml_file(path: impl AsRef<Path>, n: usize) -> Result<Self> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        Self::from_toml_str(&text, &path.display().to_string(), n)
+    }
+
+    /// Checks every table.
+    pub fn validate(&self, n: usize) -> Result<()> {
+        rule::positive("run.duration", self.run.duration)?;
+        rule::positive("run.dt", self.run.dt)?;
+        rule::non_negative("run.transient", self.run.transient)?;
+        if self.run.dt > self.run.duration {
+            return Err(Error::invalid(
+                "run.dt",
+                self.run.dt,
+                "must not exceed run.duration",
+            ));
+        }
+        check_vector("run.q0_offset", &self.run.q0_offset, n)?;
+        check_vector("run.qd0", &self.run.qd0, n)?;
+        rule::positive("model.mass_scale", self.model.mass_scale)?;
+        crate::plant::PlantEffects::new(self.plant.clone(), n)?;
+        self.path.validate()?;
+        self.itsmc.validate()?;
+        self.pp_itsmc.validate(n)?;
+        for i in 0..n {
+            let e0 = self.run.q0_offset[i];
+            let (lo, hi) = (
+                -self.pp_itsmc.delta_l * self.pp_itsmc.psi0[i],
+                self.pp_itsmc.delta_u * self.pp_itsmc.psi0[i],
+            );
+            if !(e0 > lo && e0 < hi) {
+                return Err(Error::invalid(
+                    &format!("run.q0_offset[{i}]"),
+                    e0,
+                    &format!("the initial error must lie strictly inside (-delta_l psi0, delta_u psi0) = ({lo}, {hi})"),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The configuration as TOML (written beside every run's results).
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).expect("a configuration serialises")
+    }
+
+    /// Number of control steps in the run: `round(duration / dt)`.
+    pub fn steps(&self) -> usize {
+        (self.run.duration / self.run.dt).round() as usize
+    }
+}

@@ -1,0 +1,158 @@
+//! The two controllers of the paper behind one [`Controller`] trait:
+//! [`Itsmc`] (eq. 5, 9) and [`PpItsmc`] (eq. 20-24), built from the
+//! [`sliding_surface`] and the adaptive super-twisting [`reaching_law`].
+//!
+//! Discrete-time convention (shared by every implementation): each call
+//! first advances the integral states and phi by forward Euler over the time
+//! since the previous call, with the integrands and switching condition of
+//! that previous call, then computes the torque. The value used at call k is
+//! the initial value plus `sum_{j<k} f_j (t_{j+1} - t_j)`; the first call uses
+//! the initial values. `sgn(0) = 0`.
+
+pub mod itsmc;
+pub mod params;
+pub mod pp_itsmc;
+pub mod reaching_law;
+pub mod sliding_surface;
+
+pub use itsmc::Itsmc;
+pub use params::{ControllerFile, GainCondition, ItsmcParams, PpItsmcParams};
+pub use pp_itsmc::PpItsmc;
+pub use reaching_law::AdaptiveSuperTwisting;
+pub use sliding_surface::IntegralTerminalSurface;
+
+use crate::error::{check_vector, Error, Result};
+
+/// `sgn(x)` with `sgn(0) = 0` (the paper's definition below eq. 5).
+#[inline]
+pub fn sgn(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// `[x]^a = |x|^a sgn(x)`, with `[x]^0 = sgn(x)`.
+#[inline]
+pub fn sig(x: f64, a: f64) -> f64 {
+    if a == 0.0 {
+        sgn(x)
+    } else if a == 0.5 {
+        x.abs().sqrt() * sgn(x)
+    } else {
+        x.abs().powf(a) * sgn(x)
+    }
+}
+
+/// A joint-space tracking controller.
+pub trait Controller: Send {
+    /// Number of joints.
+    fn dof(&self) -> usize;
+
+    /// One control step: the torque at time `t` from the measured state and
+    /// the reference, written into `tau`. On error the controller's state is
+    /// unchanged and `tau` is not written.
+    #[allow(clippy::too_many_arguments)]
+    fn torque_into(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        qd: &[f64],
+        q_ref: &[f64],
+        qd_ref: &[f64],
+        qdd_ref: &[f64],
+        tau: &mut [f64],
+    ) -> Result<()>;
+
+    /// One control step returning a new vector.
+    fn torque(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        qd: &[f64],
+        q_ref: &[f64],
+        qd_ref: &[f64],
+        qdd_ref: &[f64],
+    ) -> Result<Vec<f64>> {
+        let mut tau = vec![0.0; self.dof()];
+        self.torque_into(t, q, qd, q_ref, qd_ref, qdd_ref, &mut tau)?;
+        Ok(tau)
+    }
+
+    /// Back to the initial state (integrals zero, phi = phi0, no previous call).
+    fn reset(&mut self);
+
+    /// Length of the flat state array.
+    fn state_len(&self) -> usize;
+
+    /// Writes the internal state into `out` (length [`Self::state_len`]).
+    fn state_into(&self, out: &mut [f64]);
+
+    /// Restores a state written by [`Self::state_into`].
+    fn set_state(&mut self, state: &[f64]) -> Result<()>;
+
+    /// The internal state as a new vector.
+    fn state(&self) -> Vec<f64> {
+        let mut s = vec![0.0; self.state_len()];
+        self.state_into(&mut s);
+        s
+    }
+
+    /// Names of the logged signals, e.g. `s1`, `pi1_1`, `phi3`.
+    fn signal_names(&self) -> Vec<String>;
+
+    /// Writes the latest signals (zeros before the first call), in the order of
+    /// [`Self::signal_names`].
+    fn signals_into(&self, out: &mut [f64]);
+}
+
+/// Checks the inputs of one control step: lengths and finiteness.
+pub(crate) fn check_step_inputs(
+    n: usize,
+    t: f64,
+    arrays: [(&str, &[f64]); 5],
+    tau_len: usize,
+) -> Result<()> {
+    if !t.is_finite() {
+        return Err(Error::NonFinite {
+            name: "t".into(),
+            index: 0,
+            value: t,
+        });
+    }
+    for (name, a) in arrays {
+        check_vector(name, a, n)?;
+    }
+    if tau_len != n {
+        return Err(Error::WrongLength {
+            name: "tau".into(),
+            expected: n,
+            got: tau_len,
+        });
+    }
+    Ok(())
+}
+
+/// Elapsed time since the previous call, or an error if time did not advance.
+pub(crate) fn elapsed(has_prev: bool, t_prev: f64, t: f64) -> Result<f64> {
+    if !has_prev {
+        return Ok(0.0);
+    }
+    let dt = t - t_prev;
+    if dt > 0.0 {
+        Ok(dt)
+    } else {
+        Err(Error::TimeNotIncreasing {
+            t,
+            previous: t_prev,
+        })
+    }
+}
+
+/// Names `prefix1..prefixN`.
+pub(crate) fn indexed(prefix: &str, n: usize) -> impl Iterator<Item = String> + '_ {
+    (1..=n).map(move |i| format!("{prefix}{i}"))
+}

@@ -1,0 +1,31 @@
+//! # prescribed
+//!
+//! Prescribed-performance integral terminal sliding mode control (PP-ITSMC)
+//! with an adaptive super-twisting reaching law, and its ITSMC baseline, after
+//! Vo, Truong and Kang, with the corrections of `MATH.md`.
+//!
+//! - [`model`]: the nominal analytic arm (RNEA, CRBA, kinematics), from TOML.
+//! - [`trajectory`]: the reference (eq. 27 through analytic IK).
+//! - [`performance`]: psi(t) (eq. 13) and the error transformation (eq. 15-18).
+//! - [`control`]: [`control::Itsmc`] (eq. 5, 9) and [`control::PpItsmc`] (eq. 20-24).
+//! - [`plant`]: friction and disturbances the controller never sees; an analytic test plant.
+//! - [`config`], [`episode`]: experiment files and Rust-only closed loops.
+//!
+//! The Python extension (`prescribed._core`) is built with the `python` feature.
+
+// Per-joint loops index several arrays in step, as the equations do.
+#![allow(clippy::needless_range_loop)]
+
+pub mod config;
+pub mod control;
+pub mod episode;
+pub mod error;
+pub mod model;
+pub mod performance;
+pub mod plant;
+pub mod trajectory;
+
+#[cfg(feature = "python")]
+mod python;
+
+pub use error::{Error, Result};

@@ -1,0 +1,282 @@
+//! Serial-chain description of an arm of revolute joints, loadable from TOML.
+//!
+//! Each link carries the joint that moves it: the joint's origin and axis are
+//! given in the parent link's frame (the world for the first link), then the
+//! link frame is the parent frame translated to `origin`, turned by the fixed
+//! `rpy` and then by `q` about `axis`. Mass properties are in the link frame.
+
+use std::path::Path;
+
+use nalgebra::{Matrix3, SymmetricEigen, Vector3};
+use serde::{Deserialize, Serialize};
+
+use super::rotation;
+use crate::error::{rule, Error, Result};
+
+/// One link of the chain, with the revolute joint that moves it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Link {
+    /// Link name (free text).
+    #[serde(default)]
+    pub name: String,
+    /// Joint origin in the parent frame, metres.
+    pub origin: [f64; 3],
+    /// Fixed roll-pitch-yaw of the joint frame in the parent frame, radians.
+    #[serde(default)]
+    pub rpy: [f64; 3],
+    /// Joint axis in the joint frame (normalised on load; must be non-zero).
+    pub axis: [f64; 3],
+    /// Link mass, kg.
+    pub mass: f64,
+    /// Centre of mass in the link frame, metres.
+    pub com: [f64; 3],
+    /// Inertia about the centre of mass in the link frame,
+    /// `[ixx, iyy, izz, ixy, ixz, iyz]`, kg m^2.
+    pub inertia: [f64; 6],
+}
+
+impl Link {
+    /// The inertia tensor about the centre of mass as a matrix.
+    pub fn inertia_matrix(&self) -> Matrix3<f64> {
+        let [xx, yy, zz, xy, xz, yz] = self.inertia;
+        Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
+    }
+}
+
+/// The TOML form of a chain.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ChainFile {
+    #[serde(default)]
+    name: String,
+    #[serde(default = "default_gravity")]
+    gravity: [f64; 3],
+    end_effector: [f64; 3],
+    links: Vec<Link>,
+}
+
+fn default_gravity() -> [f64; 3] {
+    [0.0, 0.0, -9.81]
+}
+
+/// Precomputed per-link quantities used by the recursions.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct LinkData {
+    pub origin: Vector3<f64>,
+    pub fixed: Matrix3<f64>,
+    pub axis: Vector3<f64>,
+    pub mass: f64,
+    pub com: Vector3<f64>,
+    pub inertia: Matrix3<f64>,
+}
+
+/// A validated serial chain of revolute joints.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SerialChain {
+    name: String,
+    links: Vec<Link>,
+    gravity: Vector3<f64>,
+    end_effector: Vector3<f64>,
+    pub(crate) data: Vec<LinkData>,
+}
+
+impl SerialChain {
+    /// Builds a chain, validating every link.
+    pub fn new(
+        name: &str,
+        links: Vec<Link>,
+        gravity: [f64; 3],
+        end_effector: [f64; 3],
+    ) -> Result<Self> {
+        if links.is_empty() {
+            return Err(Error::invalid(
+                "links",
+                0,
+                "a chain needs at least one link",
+            ));
+        }
+        for (k, g) in gravity.iter().enumerate() {
+            rule::finite(&format!("gravity[{k}]"), *g)?;
+        }
+        for (k, p) in end_effector.iter().enumerate() {
+            rule::finite(&format!("end_effector[{k}]"), *p)?;
+        }
+        let mut data = Vec::with_capacity(links.len());
+        for (i, link) in links.iter().enumerate() {
+            data.push(validate_link(i, link)?);
+        }
+        Ok(SerialChain {
+            name: name.to_string(),
+            links,
+            gravity: Vector3::from(gravity),
+            end_effector: Vector3::from(end_effector),
+            data,
+        })
+    }
+
+    /// The project's default anthropomorphic RRR arm (an assumption: the
+    /// paper's robot parameters are not published; see `models/arm3dof/README.md`).
+    pub fn default_arm() -> Self {
+        let links = vec![
+            Link {
+                name: "link1".into(),
+                origin: [0.0, 0.0, 0.0],
+                rpy: [0.0; 3],
+                axis: [0.0, 0.0, 1.0],
+                mass: 20.0,
+                com: [0.0, 0.0, 0.225],
+                inertia: [0.3695, 0.3695, 0.064, 0.0, 0.0, 0.0],
+            },
+            Link {
+                name: "link2".into(),
+                origin: [0.0, 0.0, 0.45],
+                rpy: [0.0; 3],
+                axis: [0.0, -1.0, 0.0],
+                mass: 15.0,
+                com: [0.30, 0.0, 0.0],
+                inertia: [0.01875, 0.459375, 0.459375, 0.0, 0.0, 0.0],
+            },
+            Link {
+                name: "link3".into(),
+                origin: [0.60, 0.0, 0.0],
+                rpy: [0.0; 3],
+                axis: [0.0, -1.0, 0.0],
+                mass: 10.0,
+                com: [0.30, 0.0, 0.0],
+                inertia: [0.008, 0.304, 0.304, 0.0, 0.0, 0.0],
+            },
+        ];
+        SerialChain::new("arm3dof", links, [0.0, 0.0, -9.81], [0.60, 0.0, 0.0])
+            .expect("the built-in arm is valid")
+    }
+
+    /// Parses a chain from TOML text; `source_name` names it in errors.
+    pub fn from_toml_str(text: &str, source_name: &str) -> Result<Self> {
+        let file: ChainFile = toml::from_str(text).map_err(|e| Error::Toml {
+            source_name: source_name.to_string(),
+            message: e.to_string(),
+        })?;
+        SerialChain::new(&file.name, file.links, file.gravity, file.end_effector)
+    }
+
+    /// Reads a chain from a TOML file.
+    pub fn from_toml_file(path: impl AsRef<Path>) -> Result<Self> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        Self::from_toml_str(&text, &path.display().to_string())
+    }
+
+    /// The chain as TOML text (round-trips through [`Self::from_toml_str`]).
+    pub fn to_toml(&self) -> String {
+        let file = ChainFile {
+            name: self.name.clone(),
+            gravity: self.gravity.into(),
+            end_effector: self.end_effector.into(),
+            links: self.links.clone(),
+        };
+        toml::to_string(&file).expect("a chain serialises")
+    }
+
+    /// The same chain with every link's mass and inertia tensor multiplied by
+    /// `scale` (centres of mass unchanged): M, C and g all scale by `scale`.
+    pub fn scaled(&self, scale: f64) -> Result<Self> {
+        rule::positive("scale", scale)?;
+        let links = self
+            .links
+            .iter()
+            .map(|l| Link {
+                mass: l.mass * scale,
+                inertia: l.inertia.map(|x| x * scale),
+                ..l.clone()
+            })
+            .collect();
+        SerialChain::new(
+            &self.name,
+            links,
+            self.gravity.into(),
+            self.end_effector.into(),
+        )
+    }
+
+    /// Number of joints.
+    pub fn dof(&self) -> usize {
+        self.links.len()
+    }
+
+    /// The chain's name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The links as given.
+    pub fn links(&self) -> &[Link] {
+        &self.links
+    }
+
+    /// Gravity in the base frame, m/s^2.
+    pub fn gravity(&self) -> Vector3<f64> {
+        self.gravity
+    }
+
+    /// End-effector point in the last link's frame.
+    pub fn end_effector_offset(&self) -> Vector3<f64> {
+        self.end_effector
+    }
+}
+
+fn validate_link(i: usize, link: &Link) -> Result<LinkData> {
+    let tag = |field: &str| format!("links[{i}].{field}");
+    for (k, x) in link
+        .origin
+        .iter()
+        .chain(&link.rpy)
+        .chain(&link.com)
+        .chain(&link.axis)
+        .enumerate()
+    {
+        rule::finite(&format!("links[{i}] vector element {k}"), *x)?;
+    }
+    rule::positive(&tag("mass"), link.mass)?;
+    let axis = Vector3::from(link.axis);
+    let norm = axis.norm();
+    if norm < 1e-12 {
+        return Err(Error::invalid(
+            &tag("axis"),
+            format!("{:?}", link.axis),
+            "must be a non-zero vector",
+        ));
+    }
+    for (k, x) in link.inertia.iter().enumerate() {
+        rule::finite(&format!("{}[{k}]", tag("inertia")), *x)?;
+    }
+    let inertia = link.inertia_matrix();
+    let eig = SymmetricEigen::new(inertia).eigenvalues;
+    let (a, b, c) = (eig[0], eig[1], eig[2]);
+    if a <= 0.0 || b <= 0.0 || c <= 0.0 {
+        return Err(Error::invalid(
+            &tag("inertia"),
+            format!("{:?}", link.inertia),
+            "must be positive definite",
+        ));
+    }
+    let tol = 1e-12 * (a + b + c);
+    if a + b + tol < c || a + c + tol < b || b + c + tol < a {
+        return Err(Error::invalid(
+            &tag("inertia"),
+            format!("{:?}", link.inertia),
+            "principal moments must satisfy the triangle inequality",
+        ));
+    }
+    Ok(LinkData {
+        origin: Vector3::from(link.origin),
+        fixed: rotation::rpy(link.rpy[0], link.rpy[1], link.rpy[2]),
+        axis: axis / norm,
+        mass: link.mass,
+        com: Vector3::from(link.com),
+        inertia,
+    })
+}

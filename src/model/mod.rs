@@ -1,0 +1,13 @@
+//! The nominal analytic model of a serial arm: its description ([`chain`]),
+//! rigid-body dynamics ([`dynamics`]) and kinematics ([`kinematics`]).
+//!
+//! The controllers use this model only; the plant they are tested against
+//! (MuJoCo, or [`crate::plant::rigid`]) is independent of it.
+
+pub mod chain;
+pub mod dynamics;
+pub mod kinematics;
+mod rotation;
+
+pub use chain::{Link, SerialChain};
+pub use dynamics::Workspace;

@@ -1,0 +1,89 @@
+//! The disturbance of section V:
+//! `tau_d,i(t, q) = sum_k A_ik sin(w_ik t) + c_i [q_i]^p`, the paper's being
+//!
+//! ```text
+//! tau_d1 = 6 sin 2t + 2 sin t + 4 sin(t/2) + 3 [q1]^0.8
+//! tau_d2 = 5 sin 2t + 2 sin t + 1 sin(t/2) + 2 [q2]^0.8
+//! tau_d3 = 7 sin 2t + 2 sin t + 3 sin(t/3) + 3 [q3]^0.8
+//! ```
+
+use serde::{Deserialize, Serialize};
+
+use crate::control::sig;
+use crate::error::{check_len, rule, Error, Result};
+
+/// Sums of sinusoids plus a state-dependent term, per joint.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Disturbance {
+    /// Amplitudes A_ik per joint, N m.
+    pub amplitudes: Vec<Vec<f64>>,
+    /// Angular frequencies w_ik per joint, rad/s.
+    pub frequencies: Vec<Vec<f64>>,
+    /// Gain c_i of the state term, N m.
+    pub state_gain: Vec<f64>,
+    /// Exponent p of the state term.
+    pub state_exponent: f64,
+}
+
+impl Disturbance {
+    /// The paper's disturbance (3 joints).
+    pub fn paper() -> Self {
+        Disturbance {
+            amplitudes: vec![
+                vec![6.0, 2.0, 4.0],
+                vec![5.0, 2.0, 1.0],
+                vec![7.0, 2.0, 3.0],
+            ],
+            frequencies: vec![
+                vec![2.0, 1.0, 0.5],
+                vec![2.0, 1.0, 0.5],
+                vec![2.0, 1.0, 1.0 / 3.0],
+            ],
+            state_gain: vec![3.0, 2.0, 3.0],
+            state_exponent: 0.8,
+        }
+    }
+
+    /// Checks shapes and values for `n` joints.
+    pub fn validate(&self, n: usize) -> Result<()> {
+        if self.amplitudes.len() != n || self.frequencies.len() != n {
+            return Err(Error::WrongLength {
+                name: "disturbance.amplitudes / frequencies (rows)".into(),
+                expected: n,
+                got: self.amplitudes.len().min(self.frequencies.len()),
+            });
+        }
+        for i in 0..n {
+            check_len(
+                &format!("disturbance.frequencies[{i}]"),
+                &self.frequencies[i],
+                self.amplitudes[i].len(),
+            )?;
+            for (k, (&a, &w)) in self.amplitudes[i]
+                .iter()
+                .zip(&self.frequencies[i])
+                .enumerate()
+            {
+                rule::finite(&format!("disturbance.amplitudes[{i}][{k}]"), a)?;
+                rule::finite(&format!("disturbance.frequencies[{i}][{k}]"), w)?;
+            }
+        }
+        check_len("disturbance.state_gain", &self.state_gain, n)?;
+        for (i, &c) in self.state_gain.iter().enumerate() {
+            rule::finite(&format!("disturbance.state_gain[{i}]"), c)?;
+        }
+        rule::non_negative("disturbance.state_exponent", self.state_exponent)?;
+        Ok(())
+    }
+
+    /// `tau_d,i` multiplied by `amp_scale`, with every frequency multiplied by `freq_scale`.
+    #[inline]
+    pub fn torque(&self, i: usize, t: f64, q: f64, amp_scale: f64, freq_scale: f64) -> f64 {
+        let mut sum = 0.0;
+        for (a, w) in self.amplitudes[i].iter().zip(&self.frequencies[i]) {
+            sum += a * (w * freq_scale * t).sin();
+        }
+        amp_scale * (sum + self.state_gain[i] * sig(q, self.state_exponent))
+    }
+}

@@ -1,0 +1,15 @@
+//! What the plant does that the controller's nominal model does not know:
+//! joint [`friction`] `f_r(q')` and the [`disturbance`] `tau_d(t, q)` of the
+//! paper's section V, combined in [`effects`] as the generalised force applied
+//! to the plant, `-(f_r + tau_d)` (eq. 1). [`rigid`] is an analytic plant for
+//! Rust-only closed-loop tests; the project's real plant is MuJoCo.
+
+pub mod disturbance;
+pub mod effects;
+pub mod friction;
+pub mod rigid;
+
+pub use disturbance::Disturbance;
+pub use effects::{EffectsConfig, PlantEffects};
+pub use friction::Friction;
+pub use rigid::RigidPlant;

@@ -1,0 +1,48 @@
+//! Reference trajectories in joint space.
+//!
+//! Controllers only see a [`JointReference`] (q_d, q_d', q_d''); where it
+//! comes from is a [`JointTrajectory`]: the paper's Cartesian path (eq. 27)
+//! through analytic inverse kinematics ([`ik::IkTrajectory`]), or a path
+//! given in joint space directly ([`joint::SinusoidalTrajectory`]).
+
+pub mod ik;
+pub mod joint;
+pub mod path;
+
+pub use ik::{ElbowArm, IkTrajectory};
+pub use joint::SinusoidalTrajectory;
+pub use path::{CartesianPoint, PaperPath};
+
+use crate::error::Result;
+
+/// Desired joint positions, velocities and accelerations at one instant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct JointReference {
+    /// q_d, rad.
+    pub q: Vec<f64>,
+    /// q_d', rad/s.
+    pub qd: Vec<f64>,
+    /// q_d'', rad/s^2.
+    pub qdd: Vec<f64>,
+}
+
+/// A joint-space reference trajectory.
+pub trait JointTrajectory: Send + Sync {
+    /// Number of joints.
+    fn dof(&self) -> usize;
+
+    /// Writes q_d(t), q_d'(t), q_d''(t) into slices of length `dof()`.
+    fn eval_into(&self, t: f64, q: &mut [f64], qd: &mut [f64], qdd: &mut [f64]) -> Result<()>;
+
+    /// q_d(t), q_d'(t), q_d''(t) as a new [`JointReference`].
+    fn eval(&self, t: f64) -> Result<JointReference> {
+        let n = self.dof();
+        let mut r = JointReference {
+            q: vec![0.0; n],
+            qd: vec![0.0; n],
+            qdd: vec![0.0; n],
+        };
+        self.eval_into(t, &mut r.q, &mut r.qd, &mut r.qdd)?;
+        Ok(r)
+    }
+}
