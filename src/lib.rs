@@ -16,6 +16,7 @@
 // Per-joint loops index several arrays in step, as the equations do.
 #![allow(clippy::needless_range_loop)]
 
+pub mod closed_loop;
 pub mod config;
 pub mod control;
 pub mod episode;

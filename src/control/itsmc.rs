@@ -185,6 +185,10 @@ impl Controller for Itsmc {
         indexed("s", self.dof()).collect()
     }
 
+    fn signal_blocks(&self) -> &'static [&'static str] {
+        &["s"]
+    }
+
     fn signals_into(&self, out: &mut [f64]) {
         out[..self.dof()].copy_from_slice(&self.s);
     }

@@ -9,12 +9,14 @@
 //! the initial value plus `sum_{j<k} f_j (t_{j+1} - t_j)`; the first call uses
 //! the initial values. `sgn(0) = 0`.
 
+mod any;
 pub mod itsmc;
 pub mod params;
 pub mod pp_itsmc;
 pub mod reaching_law;
 pub mod sliding_surface;
 
+pub use any::AnyController;
 pub use itsmc::Itsmc;
 pub use params::{ControllerFile, GainCondition, ItsmcParams, PpItsmcParams};
 pub use pp_itsmc::PpItsmc;
@@ -103,6 +105,11 @@ pub trait Controller: Send {
 
     /// Names of the logged signals, e.g. `s1`, `pi1_1`, `phi3`.
     fn signal_names(&self) -> Vec<String>;
+
+    /// The signal blocks, each one value per joint, in the order of
+    /// [`Self::signal_names`]: `["s"]` for ITSMC, `["s", "pi1", "v", "psi",
+    /// "xi", "phi", "alpha1", "alpha2", "alpha3", "alpha4"]` for PP-ITSMC.
+    fn signal_blocks(&self) -> &'static [&'static str];
 
     /// Writes the latest signals (zeros before the first call), in the order of
     /// [`Self::signal_names`].

@@ -340,6 +340,12 @@ impl Controller for PpItsmc {
         names
     }
 
+    fn signal_blocks(&self) -> &'static [&'static str] {
+        &[
+            "s", "pi1", "v", "psi", "xi", "phi", "alpha1", "alpha2", "alpha3", "alpha4",
+        ]
+    }
+
     fn signals_into(&self, out: &mut [f64]) {
         out[..self.signals.len()].copy_from_slice(&self.signals);
     }
