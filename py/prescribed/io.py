@@ -1,0 +1,259 @@
+"""Result files that are either complete or absent: nothing is lost.
+
+Every writer here writes to a temporary file in the destination's own
+directory (named ``.<name>.<random>.tmp``), flushes and ``fsync``s it, then
+``os.replace``s it over the destination, which is atomic on POSIX and Windows.
+A reader therefore sees either the old file or the complete new one.  On any
+exception (including ``KeyboardInterrupt``) the temporary file is removed and
+an existing destination is left untouched.  After the rename the directory is
+``fsync``ed too (best effort) so the new name survives a crash.
+
+CSV files hold one header line of comma-separated column names and then one
+row per sample, every float printed with ``%.17g`` (enough digits to
+round-trip any IEEE-754 double exactly); :func:`read_csv` reads them back
+bit-for-bit (``inf``/``nan`` are written as ``inf``/``nan``).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any, Iterable, Mapping, Sequence, Union
+
+import numpy as np
+
+__all__ = [
+    "ResultIOError",
+    "OutputExistsError",
+    "CSV_FLOAT_FORMAT",
+    "RESULT_PATTERNS",
+    "atomic_write_bytes",
+    "atomic_write_text",
+    "atomic_write_json",
+    "atomic_write_csv",
+    "read_csv",
+    "prepare_output_dir",
+]
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+CSV_FLOAT_FORMAT = "%.17g"
+RESULT_PATTERNS = ("*.csv", "*.json", "*.png", "*.toml", "README.md")
+
+
+class ResultIOError(ValueError):
+    """A result file could not be written or read as requested."""
+
+
+class OutputExistsError(ResultIOError):
+    """The output folder already holds results and overwrite was not asked for."""
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+_FILE_MODE = 0o666 & ~_umask()
+
+
+def _fsync_dir(directory: Path) -> None:
+    try:
+        fd = os.open(directory, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+
+
+def atomic_write_bytes(path: PathLike, data: Union[bytes, bytearray, memoryview, Iterable[bytes]]) -> Path:
+    """Atomically replace ``path`` with ``data``.
+
+    ``data`` is a bytes-like object or an iterable of bytes chunks (e.g. a
+    generator; if it raises, nothing is written).  The parent directory must
+    exist.  The new file gets the usual permissions (0o666 minus the umask).
+    Returns the destination as a :class:`~pathlib.Path`.
+    """
+    dest = Path(path)
+    parent = dest.parent
+    if not parent.is_dir():
+        raise ResultIOError(f"cannot write {dest}: directory {parent} does not exist")
+    if dest.is_dir():
+        raise ResultIOError(f"cannot write {dest}: it is a directory")
+    fd, tmp_name = tempfile.mkstemp(dir=parent, prefix=f".{dest.name}.", suffix=".tmp")
+    tmp = Path(tmp_name)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            if isinstance(data, (bytes, bytearray, memoryview)):
+                f.write(data)
+            else:
+                for chunk in data:
+                    f.write(chunk)
+            f.flush()
+            os.fsync(f.fileno())
+        os.chmod(tmp, _FILE_MODE)
+        os.replace(tmp, dest)
+    except BaseException:
+        try:
+            tmp.unlink()
+        except FileNotFoundError:
+            pass
+        raise
+    _fsync_dir(parent)
+    return dest
+
+
+def atomic_write_text(path: PathLike, text: Union[str, Iterable[str]], encoding: str = "utf-8") -> Path:
+    """Atomically replace ``path`` with ``text`` (a str or an iterable of str
+    chunks), encoded with ``encoding``; newlines are written as given."""
+    if isinstance(text, str):
+        return atomic_write_bytes(path, text.encode(encoding))
+    return atomic_write_bytes(path, (chunk.encode(encoding) for chunk in text))
+
+
+def _json_default(o: Any) -> Any:
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, np.generic):
+        return o.item()
+    if isinstance(o, Path):
+        return str(o)
+    raise TypeError(f"object of type {type(o).__name__} is not JSON serializable")
+
+
+def atomic_write_json(path: PathLike, obj: Any) -> Path:
+    """Atomically write ``obj`` as JSON (sorted keys, indent 2, trailing
+    newline).  NaN and +-inf are refused (``allow_nan=False``) with
+    :class:`ResultIOError`; numpy scalars/arrays are converted to plain
+    numbers/lists."""
+    try:
+        text = json.dumps(obj, sort_keys=True, indent=2, allow_nan=False, default=_json_default)
+    except ValueError as exc:  # NaN / inf, circular reference
+        raise ResultIOError(f"cannot write {path} as JSON: {exc}") from None
+    except TypeError as exc:
+        raise ResultIOError(f"cannot write {path} as JSON: {exc}") from None
+    return atomic_write_text(path, text + "\n")
+
+
+def _check_columns(columns: Sequence[str]) -> list[str]:
+    if isinstance(columns, str):
+        raise ResultIOError("columns must be a list of names, not a single string")
+    cols = [str(c) for c in columns]
+    if not cols:
+        raise ResultIOError("no columns to write")
+    for c in cols:
+        if not c or c != c.strip() or any(ch in c for ch in ',"\r\n'):
+            raise ResultIOError(f"invalid CSV column name {c!r} (empty, padded, or contains , \" or a newline)")
+    dup = sorted({c for c in cols if cols.count(c) > 1})
+    if dup:
+        raise ResultIOError(f"duplicate column name(s): {', '.join(dup)}")
+    return cols
+
+
+def atomic_write_csv(path: PathLike, columns: Sequence[str], data: Union[np.ndarray, Mapping[str, Any]]) -> Path:
+    """Atomically write a numeric table as CSV.
+
+    ``data`` is either a 2-D array of shape (rows, len(columns)) or a mapping
+    column name -> 1-D array (all the same length).  A mapping must hold
+    exactly the named columns: a key not in ``columns`` raises rather than
+    being silently dropped.  Values are written with ``%.17g``.
+    """
+    cols = _check_columns(columns)
+    if isinstance(data, Mapping):
+        missing = [c for c in cols if c not in data]
+        extra = [str(k) for k in data if str(k) not in cols]
+        if missing:
+            raise ResultIOError(f"{path}: data lacks column(s) {', '.join(missing)}")
+        if extra:
+            raise ResultIOError(f"{path}: data has column(s) not in columns: {', '.join(extra)}")
+        arrays = []
+        for c in cols:
+            a = np.asarray(data[c], dtype=float)
+            if a.ndim != 1:
+                raise ResultIOError(f"{path}: column {c!r} must be 1-D, got shape {a.shape}")
+            arrays.append(a)
+        lengths = {c: a.shape[0] for c, a in zip(cols, arrays)}
+        if len(set(lengths.values())) > 1:
+            raise ResultIOError(
+                f"{path}: columns have unequal lengths: "
+                + ", ".join(f"{c}={n}" for c, n in lengths.items())
+            )
+        table = np.column_stack(arrays) if arrays[0].size else np.empty((0, len(cols)))
+    else:
+        table = np.asarray(data, dtype=float)
+        if table.ndim != 2 or table.shape[1] != len(cols):
+            raise ResultIOError(
+                f"{path}: expected a 2-D array with {len(cols)} columns, got shape {table.shape}"
+            )
+
+    row_fmt = ",".join([CSV_FLOAT_FORMAT] * len(cols)) + "\n"
+
+    def chunks() -> Iterable[bytes]:
+        yield (",".join(cols) + "\n").encode("ascii")
+        step = 4096
+        for k in range(0, table.shape[0], step):
+            block = table[k : k + step].tolist()
+            yield "".join(row_fmt % tuple(row) for row in block).encode("ascii")
+
+    return atomic_write_bytes(path, chunks())
+
+
+def read_csv(path: PathLike) -> dict[str, np.ndarray]:
+    """Read a CSV written by :func:`atomic_write_csv` into a dict column name
+    -> float64 array (header order).  Raises :class:`ResultIOError` on a
+    malformed file (ragged rows, non-numeric cells, duplicate names)."""
+    p = Path(path)
+    with open(p, "r", encoding="utf-8", newline="") as f:
+        lines = f.read().splitlines()
+    if not lines or not lines[0].strip():
+        raise ResultIOError(f"{p}: empty file, expected a header line")
+    cols = [c.strip() for c in lines[0].split(",")]
+    try:
+        _check_columns(cols)
+    except ResultIOError as exc:
+        raise ResultIOError(f"{p}: bad header: {exc}") from None
+    body = [ln for ln in lines[1:] if ln.strip()]
+    table = np.empty((len(body), len(cols)), dtype=float)
+    for r, ln in enumerate(body):
+        cells = ln.split(",")
+        if len(cells) != len(cols):
+            raise ResultIOError(f"{p}: line {r + 2} has {len(cells)} fields, expected {len(cols)}")
+        try:
+            table[r] = [float(c) for c in cells]
+        except ValueError as exc:
+            raise ResultIOError(f"{p}: line {r + 2}: {exc}") from None
+    return {c: table[:, j].copy() for j, c in enumerate(cols)}
+
+
+def prepare_output_dir(path: PathLike, overwrite: bool = False) -> Path:
+    """Create the output folder ``path`` (and its parents) and return it.
+
+    If it already holds result files (top-level files matching
+    :data:`RESULT_PATTERNS`: ``*.csv``, ``*.json``, ``*.png``, ``*.toml``,
+    ``README.md``) and ``overwrite`` is false, raise
+    :class:`OutputExistsError`.  With ``overwrite=True`` nothing is deleted:
+    files are replaced one by one (atomically) as the run writes them, and
+    files the new run does not write stay as they were.
+    """
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise ResultIOError(f"output path {p} exists and is not a directory")
+    p.mkdir(parents=True, exist_ok=True)
+    if not overwrite:
+        found = sorted(
+            {q.name for pat in RESULT_PATTERNS for q in p.glob(pat) if q.is_file()}
+        )
+        if found:
+            shown = ", ".join(found[:5]) + (f", ... ({len(found)} files)" if len(found) > 5 else "")
+            raise OutputExistsError(
+                f"output folder {p} already holds results ({shown}); "
+                "pass --overwrite to replace them, or choose another folder"
+            )
+    return p
