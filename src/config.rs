@@ -137,6 +137,20 @@ impl ExperimentConfig {
         Ok(())
     }
 
+    /// The same configuration with every default that depends on the arm
+    /// spelled out (the paper's friction and disturbance models), as written
+    /// beside a run's results.
+    pub fn resolved(&self, n: usize) -> ExperimentConfig {
+        let mut c = self.clone();
+        if c.plant.friction_model.is_none() {
+            c.plant.friction_model = Some(crate::plant::Friction::paper(n));
+        }
+        if c.plant.disturbance_model.is_none() && n == 3 {
+            c.plant.disturbance_model = Some(crate::plant::Disturbance::paper());
+        }
+        c
+    }
+
     /// The configuration as TOML (written beside every run's results).
     pub fn to_toml(&self) -> String {
         toml::to_string(self).expect("a configuration serialises")

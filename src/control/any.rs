@@ -4,7 +4,9 @@
 use super::{Controller, Itsmc, PpItsmc};
 use crate::error::Result;
 
-/// ITSMC or PP-ITSMC, dispatched statically.
+/// ITSMC or PP-ITSMC, dispatched statically (stored by value: one per
+/// simulation, so the size difference is wanted, not boxed away).
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub enum AnyController {
     /// The baseline (eq. 5, 9).

@@ -230,15 +230,15 @@ impl SerialChain {
 
 fn validate_link(i: usize, link: &Link) -> Result<LinkData> {
     let tag = |field: &str| format!("links[{i}].{field}");
-    for (k, x) in link
-        .origin
-        .iter()
-        .chain(&link.rpy)
-        .chain(&link.com)
-        .chain(&link.axis)
-        .enumerate()
-    {
-        rule::finite(&format!("links[{i}] vector element {k}"), *x)?;
+    for (field, v) in [
+        ("origin", &link.origin),
+        ("rpy", &link.rpy),
+        ("axis", &link.axis),
+        ("com", &link.com),
+    ] {
+        for (k, x) in v.iter().enumerate() {
+            rule::finite(&format!("{}[{k}]", tag(field)), *x)?;
+        }
     }
     rule::positive(&tag("mass"), link.mass)?;
     let axis = Vector3::from(link.axis);

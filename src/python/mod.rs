@@ -1,1 +1,32 @@
-//! PyO3 bindings (feature `python`).
+//! PyO3 bindings: the `prescribed._core` extension module (feature `python`).
+//!
+//! Layout after pydantic-core / tiktoken: one file per exposed type, one
+//! place ([`errors`]) where the crate's [`crate::Error`] becomes a Python
+//! exception, one place ([`arrays`]) where numpy arrays are read and written.
+
+mod arm;
+mod arrays;
+mod closed_loop;
+mod config;
+mod controller;
+mod effects;
+mod errors;
+mod kwargs;
+mod trajectory;
+
+use pyo3::prelude::*;
+
+/// The compiled core of `prescribed`.
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    errors::register(m)?;
+    m.add_class::<arm::Arm>()?;
+    m.add_class::<controller::PyItsmc>()?;
+    m.add_class::<controller::PyPpItsmc>()?;
+    m.add_class::<trajectory::PyIkTrajectory>()?;
+    m.add_class::<effects::PyPlantEffects>()?;
+    m.add_class::<config::PyExperimentConfig>()?;
+    m.add_class::<closed_loop::PyClosedLoop>()?;
+    Ok(())
+}

@@ -1,0 +1,48 @@
+# The two commands: `make reproduce` (the paper's comparison into results/paper)
+# and `make test` (every test). Both set up .venv on first use.
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+EXT_STAMP := $(VENV)/.ext-built
+RUST_SRC := $(shell find src -name '*.rs') Cargo.toml Cargo.lock
+
+.PHONY: reproduce test test-rust test-python lint bench long-tests venv ext clean
+
+$(STAMP): pyproject.toml requirements-dev.txt
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -r requirements-dev.txt
+	touch $(STAMP)
+
+venv: $(STAMP)
+
+$(EXT_STAMP): $(STAMP) $(RUST_SRC) pyproject.toml
+	VIRTUAL_ENV=$(abspath $(VENV)) PATH=$(abspath $(VENV))/bin:$$PATH $(VENV)/bin/maturin develop --release --quiet
+	touch $(EXT_STAMP)
+
+ext: $(EXT_STAMP)
+
+reproduce: $(EXT_STAMP)
+	$(PY) -m prescribed reproduce $(ARGS)
+
+test: test-rust test-python
+
+test-rust:
+	cargo fmt --all -- --check
+	cargo clippy --all-targets -- -D warnings
+	cargo clippy --all-targets --features python -- -D warnings
+	cargo test --quiet
+
+test-python: $(EXT_STAMP)
+	$(PY) -m pytest -q
+
+bench: $(EXT_STAMP)
+	cargo bench --bench controller_step -- --warm-up-time 1 --measurement-time 3
+	$(PY) -m prescribed bench
+
+long-tests: $(EXT_STAMP)
+	PRESCRIBED_LONG=1 $(PY) -m pytest -q -m long
+
+clean:
+	rm -rf $(VENV) target

@@ -1,0 +1,43 @@
+"""prescribed: prescribed-performance integral terminal sliding mode control.
+
+The computing core (nominal arm model, reference trajectory, prescribed
+performance, controllers, plant effects) is the compiled Rust extension
+``prescribed._core``; MuJoCo is the plant (:mod:`prescribed.plant`), and
+:mod:`prescribed.experiment` runs the paper's comparison.
+"""
+
+from ._core import (
+    Arm,
+    ClosedLoop,
+    ConfigError,
+    EnvelopeExitError,
+    ExperimentConfig,
+    IkTrajectory,
+    InputError,
+    Itsmc,
+    ParameterError,
+    PlantEffects,
+    PpItsmc,
+    PrescribedError,
+    TimeOrderError,
+    TrajectoryError,
+    __version__,
+)
+
+__all__ = [
+    "Arm",
+    "ClosedLoop",
+    "ConfigError",
+    "EnvelopeExitError",
+    "ExperimentConfig",
+    "IkTrajectory",
+    "InputError",
+    "Itsmc",
+    "ParameterError",
+    "PlantEffects",
+    "PpItsmc",
+    "PrescribedError",
+    "TimeOrderError",
+    "TrajectoryError",
+    "__version__",
+]

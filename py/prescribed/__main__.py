@@ -1,0 +1,49 @@
+"""Command line: ``python -m prescribed {reproduce,bench,sweep} ...``."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import Optional, Sequence
+
+
+def _reproduce(args: argparse.Namespace) -> int:
+    from .experiment import reproduce
+
+    res = reproduce(args.config, args.out, overwrite=args.overwrite, progress=not args.quiet)
+    for label, ep in res.episodes.items():
+        line = f"{label:9s} {ep.status:14s} steps={ep.data.shape[0]}"
+        if label in res.metrics:
+            m = res.metrics[label]
+            rm = ", ".join(f"{x:.3e}" for x in m.rmse_ss)
+            line += f"  rmse after transient [rad] = [{rm}]  envelope held: {m.envelope_held_all}"
+        if ep.message:
+            line += f"\n          {ep.message}"
+        print(line)
+    for c in res.claims:
+        print(f"[{'supported' if c.supported else 'NOT supported'}] {c.claim}")
+    print(f"results written to {res.out}")
+    return 0 if res.all_ok else 1
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m prescribed", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("reproduce", help="run the paper's ITSMC vs PP-ITSMC comparison")
+    p.add_argument("--config", default=None, help="experiment TOML (default configs/paper.toml)")
+    p.add_argument("--out", default="results/paper", help="output folder (default results/paper)")
+    p.add_argument("--overwrite", action="store_true", help="replace results already in --out")
+    p.add_argument("--quiet", action="store_true", help="no progress bars")
+    p.set_defaults(func=_reproduce)
+
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except ValueError as exc:  # every prescribed error is a ValueError subclass
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

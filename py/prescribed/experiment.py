@@ -1,0 +1,202 @@
+"""The paper's experiment end to end: ITSMC vs PP-ITSMC on the uncertain arm.
+
+``python -m prescribed reproduce [--config FILE] [--out DIR]`` runs both
+controllers for the configured horizon on the MuJoCo plant (links' mass and
+inertia x 1.3, the paper's friction and disturbance injected), then writes,
+each file atomically:
+
+- ``itsmc.csv``, ``pp_itsmc.csv``: one row per control step;
+- ``config.toml``: the configuration actually used (every default spelled out);
+- ``metrics.json``: per-controller metrics, how each episode ended, versions;
+- ``summary.csv``: the metrics in long format;
+- ``fig2_path.png`` ... ``fig6_torques.png``: the paper's figures;
+- ``README.md``: the metrics table and the paper's claims checked.
+"""
+
+from __future__ import annotations
+
+import platform
+import sys
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Optional
+
+import mujoco
+import numpy as np
+
+from . import _core, figures, io, metrics, report
+from ._core import Arm, ClosedLoop, ExperimentConfig
+from .episode import EpisodeResult, run_episode
+from .mjcf import DEFAULT_MJCF, PlantParams
+from .plant import MujocoPlant
+
+__all__ = ["ReproduceResult", "load_config", "reproduce", "run_paper_episodes", "CONTROLLERS"]
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+DEFAULT_CONFIG = REPO_ROOT / "configs" / "paper.toml"
+#: (label, file stem) of the two controllers, baseline first.
+CONTROLLERS = (("ITSMC", "itsmc"), ("PP-ITSMC", "pp_itsmc"))
+
+FIGURES = (
+    ("Fig. 2: desired and actual end-effector paths", "fig2_path.png"),
+    ("Fig. 3: joint errors inside ±psi(t), with the steady state zoomed", "fig3_joint_errors.png"),
+    ("Fig. 4: Cartesian errors", "fig4_cartesian_errors.png"),
+    ("Fig. 5: adaptive coefficients phi of PP-ITSMC", "fig5_adaptive_gains.png"),
+    ("Fig. 6: control torques, with a zoom showing chattering", "fig6_torques.png"),
+)
+
+
+@dataclass
+class ReproduceResult:
+    """Everything one reproduction produced."""
+
+    out: Path
+    config_text: str
+    episodes: dict[str, EpisodeResult]
+    metrics: dict[str, metrics.EpisodeMetrics]
+    claims: list[report.Claim]
+
+    @property
+    def all_ok(self) -> bool:
+        return all(e.ok for e in self.episodes.values())
+
+
+def _resolve(path: Optional[str], base: Path) -> Optional[Path]:
+    if path is None:
+        return None
+    p = Path(path)
+    return p if p.is_absolute() else (base / p)
+
+
+def load_config(path: Optional[str | Path] = None) -> tuple[ExperimentConfig, dict[str, Any], Path]:
+    """The experiment configuration (validated in Rust), its dict, and the
+    folder relative paths in it are resolved against (the repository root
+    for the shipped configs)."""
+    if path is None:
+        cfg = ExperimentConfig.from_toml(DEFAULT_CONFIG)
+    else:
+        cfg = ExperimentConfig.from_toml(Path(path))
+    return cfg, tomllib.loads(cfg.to_toml()), REPO_ROOT
+
+
+def run_paper_episodes(
+    cfg: ExperimentConfig,
+    cfg_dict: dict[str, Any],
+    base: Path = REPO_ROOT,
+    progress: bool = False,
+) -> tuple[dict[str, EpisodeResult], Arm, Any]:
+    """Run both controllers on the configured plant; return their episodes."""
+    model_cfg = cfg_dict.get("model", {})
+    nominal = _resolve(model_cfg.get("nominal"), base)
+    arm = Arm.from_toml(nominal) if nominal else Arm.default()
+    mjcf_path = _resolve(model_cfg.get("mjcf"), base) or DEFAULT_MJCF
+    run = cfg_dict["run"]
+    plant = MujocoPlant.build(
+        PlantParams(mass_scale=float(model_cfg["mass_scale"])), mjcf_path, timestep=float(run["dt"])
+    )
+    reference = cfg.trajectory(arm)
+    effects = cfg.plant_effects(arm.dof)
+    q_ref0, qd_ref0, _ = reference.reference(0.0)
+    q0 = q_ref0 + np.asarray(run["q0_offset"], dtype=float)
+    qd0 = np.asarray(run["qd0"], dtype=float)
+    pp_ctrl = cfg.pp_itsmc(arm)
+    ctrls = {"ITSMC": cfg.itsmc(arm), "PP-ITSMC": pp_ctrl}
+    episodes = {}
+    for label, _stem in CONTROLLERS:
+        loop = ClosedLoop(ctrls[label], reference, effects)
+        episodes[label] = run_episode(
+            plant, loop, cfg.steps, q0, qd0, pp_ctrl.psi, reference.cartesian, label, progress=progress
+        )
+    return episodes, arm, pp_ctrl
+
+
+def _display(p: Path) -> str:
+    """A path relative to the repository when it lies inside it."""
+    try:
+        return str(Path(p).resolve().relative_to(REPO_ROOT))
+    except ValueError:
+        return str(p)
+
+
+def _versions() -> dict[str, str]:
+    return {
+        "prescribed": _core.__version__,
+        "mujoco": mujoco.__version__,
+        "numpy": np.__version__,
+        "python": sys.version.split()[0],
+        "platform": platform.platform(),
+    }
+
+
+def reproduce(
+    config: Optional[str | Path] = None,
+    out: str | Path = "results/paper",
+    overwrite: bool = False,
+    progress: bool = True,
+    write_figures: bool = True,
+) -> ReproduceResult:
+    """Run the paper's comparison and write every result file into ``out``.
+
+    Refuses an ``out`` that already holds results unless ``overwrite``.
+    """
+    cfg, cfg_dict, base = load_config(config)
+    out = io.prepare_output_dir(out, overwrite=overwrite)
+    episodes, arm, pp_ctrl = run_paper_episodes(cfg, cfg_dict, base, progress=progress)
+
+    transient = float(cfg_dict["run"]["transient"])
+    psi_inf = np.asarray(cfg_dict["pp_itsmc"]["psi_inf"], dtype=float)
+    logs = {label: ep.log for label, ep in episodes.items()}
+    mets = {
+        label: metrics.episode_metrics(logs[label], transient=transient, psi_inf=psi_inf)
+        for label in logs
+        if episodes[label].data.shape[0] > 1
+    }
+    gain = pp_ctrl.gain_condition()
+    config_text = (
+        "# Configuration used by `python -m prescribed reproduce` (every default spelled out).\n"
+        f"# plant MJCF: {_display(_resolve(cfg_dict['model'].get('mjcf'), base) or DEFAULT_MJCF)}\n"
+        f"# {gain['message']}\n"
+        + cfg.to_toml(resolved=True, dof=arm.dof)
+    )
+
+    # Per-step logs first, then the small files, the README last.
+    for label, stem in CONTROLLERS:
+        ep = episodes[label]
+        io.atomic_write_csv(out / f"{stem}.csv", ep.columns, ep.data)
+    io.atomic_write_text(out / "config.toml", config_text)
+    claims: list[report.Claim] = []
+    if len(mets) == len(CONTROLLERS):
+        claims = report.paper_claims(mets, logs)
+    io.atomic_write_json(
+        out / "metrics.json",
+        {
+            "episodes": {label: ep.status_dict() for label, ep in episodes.items()},
+            "metrics": {label: m.to_dict() for label, m in mets.items()},
+            "gain_condition": gain,
+            "claims": [{"key": c.key, "claim": c.claim, "supported": c.supported, "evidence": c.evidence} for c in claims],
+            "versions": _versions(),
+        },
+    )
+    if mets:
+        metrics.write_summary_csv(out / "summary.csv", metrics.compare(mets))
+    if write_figures and len(mets) == len(CONTROLLERS):
+        figs = [
+            figures.path_3d(logs),
+            figures.joint_errors(logs),
+            figures.cartesian_errors(logs),
+            figures.adaptive_gains(logs["PP-ITSMC"]),
+            figures.torques(logs),
+        ]
+        for fig, (_, name) in zip(figs, FIGURES):
+            figures.save_figure(fig, out / name)
+    if claims:
+        report.write_readme(
+            out / "README.md",
+            "Reproduction of Vo, Truong and Kang: ITSMC vs PP-ITSMC",
+            config_text,
+            mets,
+            claims,
+            list(FIGURES) if write_figures else [],
+        )
+    return ReproduceResult(out, config_text, episodes, mets, claims)

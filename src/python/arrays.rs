@@ -1,0 +1,172 @@
+//! Reading inputs and writing outputs: numpy float64 arrays of any strides
+//! (mujoco.batch's bound arrays are strided), or Python sequences of numbers
+//! for inputs. Outputs must be writeable, C-contiguous float64 arrays of the
+//! right length: nothing is copied behind the caller's back.
+//!
+//! Arrays are read and written through their data pointers while the GIL is
+//! held and no Rust borrow of them is alive, which skips rust-numpy's borrow
+//! tracking (about 0.16 us per call on this project's hot loop).
+
+use numpy::{PyArray1, PyArray2, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods};
+use pyo3::prelude::*;
+use pyo3::types::{PyFloat, PyList, PyTuple};
+
+use super::errors::input_error;
+
+fn describe(obj: &Bound<'_, PyAny>) -> String {
+    obj.get_type()
+        .name()
+        .map(|n| n.to_string())
+        .unwrap_or_else(|_| "?".into())
+}
+
+/// Reads a length-`n` vector into `buf`.
+pub(crate) fn read_into(name: &str, obj: &Bound<'_, PyAny>, buf: &mut [f64]) -> PyResult<()> {
+    let n = buf.len();
+    if let Ok(arr) = obj.cast::<PyArray1<f64>>() {
+        if arr.len() != n {
+            return Err(input_error(format!(
+                "`{name}` has shape ({},), expected ({n},)",
+                arr.len()
+            )));
+        }
+        let stride = arr.strides()[0];
+        let base = arr.data() as *const u8;
+        for (i, b) in buf.iter_mut().enumerate() {
+            // SAFETY: i < len and the stride comes from numpy for this array.
+            *b = unsafe { *(base.offset(stride * i as isize) as *const f64) };
+        }
+        return Ok(());
+    }
+    if let Ok(arr) = obj.cast::<PyUntypedArray>() {
+        let dtype = arr.dtype();
+        if arr.ndim() != 1 {
+            return Err(input_error(format!(
+                "`{name}` must be 1-D of length {n}, got shape {:?}",
+                arr.shape()
+            )));
+        }
+        return Err(input_error(format!(
+            "`{name}` must have dtype float64, got {dtype}"
+        )));
+    }
+    if obj.is_instance_of::<PyList>() || obj.is_instance_of::<PyTuple>() {
+        let len = obj.len()?;
+        if len != n {
+            return Err(input_error(format!(
+                "`{name}` has length {len}, expected {n}"
+            )));
+        }
+        for (i, b) in buf.iter_mut().enumerate() {
+            let item = obj.get_item(i)?;
+            *b = number(name, &item)?;
+        }
+        return Ok(());
+    }
+    Err(input_error(format!(
+        "`{name}` must be a float64 array of length {n} or a sequence of numbers, got {}",
+        describe(obj)
+    )))
+}
+
+/// A Python int or float (not a bool) as f64.
+pub(crate) fn number(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<f64> {
+    if obj.is_instance_of::<pyo3::types::PyBool>() {
+        return Err(input_error(format!("`{name}` must be a number, got bool")));
+    }
+    if let Ok(f) = obj.cast::<PyFloat>() {
+        return Ok(f.value());
+    }
+    if obj.is_instance_of::<pyo3::types::PyInt>() {
+        return obj.extract::<f64>();
+    }
+    // numpy scalars
+    if let Ok(f) = obj.call_method0("__float__") {
+        if obj.hasattr("dtype")? {
+            return f.extract::<f64>();
+        }
+    }
+    Err(input_error(format!(
+        "`{name}` must be a number, got {}",
+        describe(obj)
+    )))
+}
+
+/// Reads a vector of a length known only from the object.
+pub(crate) fn read_vec(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+    let n = if let Ok(arr) = obj.cast::<PyUntypedArray>() {
+        if arr.ndim() != 1 {
+            return Err(input_error(format!(
+                "`{name}` must be 1-D, got shape {:?}",
+                arr.shape()
+            )));
+        }
+        arr.len()
+    } else {
+        obj.len().map_err(|_| {
+            input_error(format!(
+                "`{name}` must be a 1-D float64 array or a sequence of numbers, got {}",
+                describe(obj)
+            ))
+        })?
+    };
+    let mut v = vec![0.0; n];
+    read_into(name, obj, &mut v)?;
+    Ok(v)
+}
+
+/// Runs `f` on the output array's data as a mutable slice of length `n`.
+pub(crate) fn with_out<R>(
+    name: &str,
+    obj: &Bound<'_, PyAny>,
+    n: usize,
+    f: impl FnOnce(&mut [f64]) -> PyResult<R>,
+) -> PyResult<R> {
+    let arr = match obj.cast::<PyArray1<f64>>() {
+        Ok(a) => a,
+        Err(_) => {
+            let what = match obj.cast::<PyUntypedArray>() {
+                Ok(a) => format!("an array of dtype {} and shape {:?}", a.dtype(), a.shape()),
+                Err(_) => describe(obj),
+            };
+            return Err(input_error(format!(
+                "output `{name}` must be a writeable C-contiguous float64 array of shape ({n},), got {what}"
+            )));
+        }
+    };
+    if arr.len() != n {
+        return Err(input_error(format!(
+            "output `{name}` has shape ({},), expected ({n},)",
+            arr.len()
+        )));
+    }
+    if !arr.is_c_contiguous() {
+        return Err(input_error(format!(
+            "output `{name}` must be C-contiguous (a strided view would need a silent copy)"
+        )));
+    }
+    // SAFETY: the array object is alive; reading its flags field.
+    let flags = unsafe { (*arr.as_array_ptr()).fields.flags };
+    let writeable = flags & numpy::npyffi::flags::NPY_ARRAY_WRITEABLE != 0;
+    if !writeable {
+        return Err(input_error(format!("output `{name}` is read-only")));
+    }
+    // SAFETY: contiguous, writeable, length n, GIL held, no other Rust borrow.
+    let slice = unsafe { std::slice::from_raw_parts_mut(arr.data(), n) };
+    f(slice)
+}
+
+/// A new 1-D array.
+pub(crate) fn vec_to_py<'py>(py: Python<'py>, v: &[f64]) -> Bound<'py, PyArray1<f64>> {
+    PyArray1::from_slice(py, v)
+}
+
+/// A new 2-D array from rows.
+pub(crate) fn rows_to_py<'py>(
+    py: Python<'py>,
+    data: Vec<f64>,
+    rows: usize,
+    cols: usize,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    PyArray1::from_vec(py, data).reshape([rows, cols])
+}

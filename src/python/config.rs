@@ -1,0 +1,93 @@
+//! `prescribed.ExperimentConfig`: the experiment file, validated in Rust.
+
+use std::path::PathBuf;
+
+use pyo3::prelude::*;
+
+use super::arm::Arm;
+use super::controller::{PyItsmc, PyPpItsmc};
+use super::effects::PyPlantEffects;
+use super::errors::{BuildErr, IntoPy};
+use super::trajectory::PyIkTrajectory;
+use crate::config::ExperimentConfig;
+use crate::control::{Itsmc, PpItsmc};
+use crate::trajectory::IkTrajectory;
+
+/// A validated experiment configuration (`configs/paper.toml`).
+#[pyclass(module = "prescribed._core", name = "ExperimentConfig", frozen)]
+#[derive(Clone)]
+pub struct PyExperimentConfig {
+    pub(crate) inner: ExperimentConfig,
+}
+
+#[pymethods]
+impl PyExperimentConfig {
+    /// The paper's set-up (Table I, eq. 27, section V).
+    #[staticmethod]
+    #[pyo3(signature = (dof = 3))]
+    fn default(py: Python<'_>, dof: usize) -> PyResult<Self> {
+        let inner = ExperimentConfig::default();
+        inner.validate(dof).param_err(py)?;
+        Ok(PyExperimentConfig { inner })
+    }
+
+    /// Reads and validates a TOML file.
+    #[staticmethod]
+    #[pyo3(signature = (path, dof = 3))]
+    fn from_toml(py: Python<'_>, path: PathBuf, dof: usize) -> PyResult<Self> {
+        Ok(PyExperimentConfig {
+            inner: ExperimentConfig::from_toml_file(&path, dof).param_err(py)?,
+        })
+    }
+
+    /// Parses and validates TOML text.
+    #[staticmethod]
+    #[pyo3(signature = (text, dof = 3))]
+    fn from_toml_str(py: Python<'_>, text: &str, dof: usize) -> PyResult<Self> {
+        Ok(PyExperimentConfig {
+            inner: ExperimentConfig::from_toml_str(text, "<string>", dof).param_err(py)?,
+        })
+    }
+
+    /// The whole configuration as TOML; with `resolved`, the arm-dependent
+    /// defaults (friction and disturbance models) spelled out too.
+    #[pyo3(signature = (resolved = false, dof = 3))]
+    fn to_toml(&self, resolved: bool, dof: usize) -> String {
+        if resolved {
+            self.inner.resolved(dof).to_toml()
+        } else {
+            self.inner.to_toml()
+        }
+    }
+
+    /// Number of control steps, round(duration / dt).
+    #[getter]
+    fn steps(&self) -> usize {
+        self.inner.steps()
+    }
+
+    /// The ITSMC of this configuration on `arm`.
+    fn itsmc(&self, py: Python<'_>, arm: PyRef<'_, Arm>) -> PyResult<PyItsmc> {
+        let c = Itsmc::new(arm.chain.clone(), self.inner.itsmc.clone()).py_err(py)?;
+        Ok(PyItsmc::wrap(c))
+    }
+
+    /// The PP-ITSMC of this configuration on `arm`.
+    fn pp_itsmc(&self, py: Python<'_>, arm: PyRef<'_, Arm>) -> PyResult<PyPpItsmc> {
+        let c = PpItsmc::new(arm.chain.clone(), self.inner.pp_itsmc.clone()).py_err(py)?;
+        Ok(PyPpItsmc::wrap(c))
+    }
+
+    /// The plant effects of this configuration.
+    #[pyo3(signature = (dof = 3))]
+    fn plant_effects(&self, py: Python<'_>, dof: usize) -> PyResult<PyPlantEffects> {
+        PyPlantEffects::from_config(py, self.inner.plant.clone(), dof)
+    }
+
+    /// The reference trajectory of this configuration on `arm`.
+    fn trajectory(&self, py: Python<'_>, arm: PyRef<'_, Arm>) -> PyResult<PyIkTrajectory> {
+        Ok(PyIkTrajectory {
+            inner: std::sync::Arc::new(IkTrajectory::new(&arm.chain, self.inner.path).py_err(py)?),
+        })
+    }
+}

@@ -1,0 +1,334 @@
+//! `prescribed.Itsmc` and `prescribed.PpItsmc`: the controllers, built from
+//! keywords (the TOML keys) over the paper's Table I, or from a TOML file.
+
+use std::path::PathBuf;
+
+use numpy::{PyArray1, PyArray2};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use super::arm::Arm;
+use super::arrays::{read_into, read_vec, rows_to_py, vec_to_py, with_out};
+use super::errors::{parameter_error, BuildErr, IntoPy};
+use super::kwargs::merge;
+use crate::control::{AnyController, Controller, ControllerFile, Itsmc, ItsmcParams, PpItsmc, PpItsmcParams};
+
+/// Per-call scratch for the six inputs, so a call allocates nothing.
+#[derive(Clone, Default)]
+pub(crate) struct Inputs {
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    q_ref: Vec<f64>,
+    qd_ref: Vec<f64>,
+    qdd_ref: Vec<f64>,
+    tau: Vec<f64>,
+}
+
+impl Inputs {
+    fn new(n: usize) -> Self {
+        Inputs {
+            q: vec![0.0; n],
+            qd: vec![0.0; n],
+            q_ref: vec![0.0; n],
+            qd_ref: vec![0.0; n],
+            qdd_ref: vec![0.0; n],
+            tau: vec![0.0; n],
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn read(
+        &mut self,
+        q: &Bound<'_, PyAny>,
+        qd: &Bound<'_, PyAny>,
+        q_ref: &Bound<'_, PyAny>,
+        qd_ref: &Bound<'_, PyAny>,
+        qdd_ref: &Bound<'_, PyAny>,
+    ) -> PyResult<()> {
+        read_into("q", q, &mut self.q)?;
+        read_into("qd", qd, &mut self.qd)?;
+        read_into("q_ref", q_ref, &mut self.q_ref)?;
+        read_into("qd_ref", qd_ref, &mut self.qd_ref)?;
+        read_into("qdd_ref", qdd_ref, &mut self.qdd_ref)
+    }
+
+    fn step(&mut self, c: &mut dyn Controller, t: f64) -> crate::Result<()> {
+        c.torque_into(t, &self.q, &self.qd, &self.q_ref, &self.qd_ref, &self.qdd_ref, &mut self.tau)
+    }
+}
+
+/// The signals as a dict of arrays, one per block.
+pub(crate) fn signals_dict<'py>(py: Python<'py>, c: &dyn Controller) -> PyResult<Bound<'py, PyDict>> {
+    let n = c.dof();
+    let blocks = c.signal_blocks();
+    let mut flat = vec![0.0; blocks.len() * n];
+    c.signals_into(&mut flat);
+    let d = PyDict::new(py);
+    for (k, name) in blocks.iter().enumerate() {
+        d.set_item(*name, vec_to_py(py, &flat[k * n..(k + 1) * n]))?;
+    }
+    Ok(d)
+}
+
+fn params_dict<'py, T: serde::Serialize>(py: Python<'py>, p: &T) -> PyResult<Bound<'py, PyAny>> {
+    let text = toml::to_string(p).map_err(|e| parameter_error(e.to_string()))?;
+    let tomllib = py.import("tomllib")?;
+    tomllib.call_method1("loads", (text,))
+}
+
+/// Reads `[table]` of a TOML file, or the whole file if it has neither an
+/// `[itsmc]` nor a `[pp_itsmc]` table.
+fn read_params<T: serde::de::DeserializeOwned>(
+    py: Python<'_>,
+    path: &PathBuf,
+    pick: impl Fn(ControllerFile) -> Option<T>,
+) -> PyResult<T> {
+    let name = path.display().to_string();
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| crate::Error::Io {
+            path: name.clone(),
+            message: e.to_string(),
+        })
+        .py_err(py)?;
+    let has_tables = text
+        .parse::<toml::Table>()
+        .map(|t| t.contains_key("itsmc") || t.contains_key("pp_itsmc"))
+        .unwrap_or(false);
+    let toml_err = |e: toml::de::Error| crate::Error::Toml {
+        source_name: name.clone(),
+        message: e.to_string(),
+    };
+    if has_tables {
+        let file = ControllerFile::from_toml_str(&text, &name).py_err(py)?;
+        pick(file).ok_or_else(|| parameter_error(format!("{name}: no table for this controller")))
+    } else {
+        toml::from_str::<T>(&text).map_err(toml_err).py_err(py)
+    }
+}
+
+macro_rules! controller_methods {
+    ($ty:ident, $label:literal) => {
+        #[pymethods]
+        impl $ty {
+            /// One control step: the torque at time `t`, (n,).
+            #[allow(clippy::too_many_arguments)]
+            fn torque<'py>(
+                &mut self,
+                py: Python<'py>,
+                t: f64,
+                q: &Bound<'py, PyAny>,
+                qd: &Bound<'py, PyAny>,
+                q_ref: &Bound<'py, PyAny>,
+                qd_ref: &Bound<'py, PyAny>,
+                qdd_ref: &Bound<'py, PyAny>,
+            ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+                self.io.read(q, qd, q_ref, qd_ref, qdd_ref)?;
+                self.io.step(&mut self.inner, t).py_err(py)?;
+                Ok(vec_to_py(py, &self.io.tau))
+            }
+
+            /// One control step written into `out` (e.g. MuJoCo's `d.ctrl`), no allocation.
+            #[allow(clippy::too_many_arguments)]
+            fn torque_into(
+                &mut self,
+                py: Python<'_>,
+                t: f64,
+                q: &Bound<'_, PyAny>,
+                qd: &Bound<'_, PyAny>,
+                q_ref: &Bound<'_, PyAny>,
+                qd_ref: &Bound<'_, PyAny>,
+                qdd_ref: &Bound<'_, PyAny>,
+                out: &Bound<'_, PyAny>,
+            ) -> PyResult<()> {
+                let n = self.inner.dof();
+                self.io.read(q, qd, q_ref, qd_ref, qdd_ref)?;
+                with_out("out", out, n, |o| {
+                    self.io.step(&mut self.inner, t).py_err(py)?;
+                    o.copy_from_slice(&self.io.tau);
+                    Ok(())
+                })
+            }
+
+            /// Back to the initial state.
+            fn reset(&mut self) {
+                self.inner.reset();
+            }
+
+            /// The internal state as a flat array (see the Rust docs for the layout).
+            fn state<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+                vec_to_py(py, &self.inner.state())
+            }
+
+            /// Restores a state returned by `state()`.
+            fn set_state(&mut self, py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<()> {
+                let v = read_vec("state", state)?;
+                self.inner.set_state(&v).py_err(py)
+            }
+
+            /// The latest internal signals, a dict of (n,) arrays.
+            fn signals<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+                signals_dict(py, &self.inner)
+            }
+
+            /// Flat signal names (CSV column names), e.g. `s1`, `pi1_2`.
+            #[getter]
+            fn signal_names(&self) -> Vec<String> {
+                self.inner.signal_names()
+            }
+
+            /// The parameters, as a dict of the TOML keys.
+            fn params<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+                params_dict(py, self.inner.params())
+            }
+
+            /// The parameters as TOML text.
+            fn params_toml(&self) -> PyResult<String> {
+                toml::to_string(self.inner.params()).map_err(|e| parameter_error(e.to_string()))
+            }
+
+            /// Number of joints.
+            #[getter]
+            fn dof(&self) -> usize {
+                self.inner.dof()
+            }
+
+            /// `itsmc` or `pp_itsmc`.
+            #[getter]
+            fn kind(&self) -> &'static str {
+                AnyController::from(self.inner.clone()).kind()
+            }
+
+            fn __repr__(&self) -> String {
+                format!("{}(dof={})", $label, self.inner.dof())
+            }
+        }
+    };
+}
+
+/// The ITSMC baseline (eq. 5, 9).
+#[pyclass(module = "prescribed._core", name = "Itsmc")]
+#[derive(Clone)]
+pub struct PyItsmc {
+    pub(crate) inner: Itsmc,
+    io: Inputs,
+}
+
+/// PP-ITSMC with the adaptive super-twisting reaching law (eq. 20-24).
+#[pyclass(module = "prescribed._core", name = "PpItsmc")]
+#[derive(Clone)]
+pub struct PyPpItsmc {
+    pub(crate) inner: PpItsmc,
+    io: Inputs,
+}
+
+impl PyItsmc {
+    pub(crate) fn wrap(inner: Itsmc) -> Self {
+        PyItsmc {
+            io: Inputs::new(inner.dof()),
+            inner,
+        }
+    }
+
+    fn build(py: Python<'_>, arm: &Arm, params: ItsmcParams) -> PyResult<Self> {
+        let inner = Itsmc::new(arm.chain.clone(), params).param_err(py)?;
+        Ok(PyItsmc {
+            io: Inputs::new(inner.dof()),
+            inner,
+        })
+    }
+}
+
+impl PyPpItsmc {
+    pub(crate) fn wrap(inner: PpItsmc) -> Self {
+        PyPpItsmc {
+            io: Inputs::new(inner.dof()),
+            inner,
+        }
+    }
+
+    fn build(py: Python<'_>, arm: &Arm, params: PpItsmcParams) -> PyResult<Self> {
+        let inner = PpItsmc::new(arm.chain.clone(), params).param_err(py)?;
+        Ok(PyPpItsmc {
+            io: Inputs::new(inner.dof()),
+            inner,
+        })
+    }
+}
+
+#[pymethods]
+impl PyItsmc {
+    /// ITSMC on the nominal `arm`; keywords `kp, ki1, ki2, w, delta, gamma`
+    /// override Table I.
+    #[new]
+    #[pyo3(signature = (arm, **kwargs))]
+    fn new(py: Python<'_>, arm: PyRef<'_, Arm>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let params = merge(&ItsmcParams::default(), kwargs, "Itsmc")?;
+        Self::build(py, &arm, params)
+    }
+
+    /// From the `[itsmc]` table of a TOML file (or its top-level keys).
+    #[staticmethod]
+    #[pyo3(signature = (path, arm = None))]
+    fn from_toml(py: Python<'_>, path: PathBuf, arm: Option<PyRef<'_, Arm>>) -> PyResult<Self> {
+        let params = read_params(py, &path, |f| f.itsmc)?;
+        let arm = arm.map(|a| a.clone()).unwrap_or_else(Arm::default_arm);
+        Self::build(py, &arm, params)
+    }
+}
+
+#[pymethods]
+impl PyPpItsmc {
+    /// PP-ITSMC on the nominal `arm`; keywords `kp, ki1, ki2, w, delta_l,
+    /// delta_u, mu, psi0, psi_inf, eta, delta_s, alpha10, alpha20, alpha30,
+    /// alpha40, phi0` override Table I.
+    #[new]
+    #[pyo3(signature = (arm, **kwargs))]
+    fn new(py: Python<'_>, arm: PyRef<'_, Arm>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let params = merge(&PpItsmcParams::default(), kwargs, "PpItsmc")?;
+        Self::build(py, &arm, params)
+    }
+
+    /// From the `[pp_itsmc]` table of a TOML file (or its top-level keys).
+    #[staticmethod]
+    #[pyo3(signature = (path, arm = None))]
+    fn from_toml(py: Python<'_>, path: PathBuf, arm: Option<PyRef<'_, Arm>>) -> PyResult<Self> {
+        let params = read_params(py, &path, |f| f.pp_itsmc)?;
+        let arm = arm.map(|a| a.clone()).unwrap_or_else(Arm::default_arm);
+        Self::build(py, &arm, params)
+    }
+
+    /// The super-twisting gain condition: dict with lhs, rhs, holds, message.
+    fn gain_condition<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let g = self.inner.gain_condition();
+        let d = PyDict::new(py);
+        d.set_item("lhs", g.lhs)?;
+        d.set_item("rhs", g.rhs)?;
+        d.set_item("holds", g.holds())?;
+        d.set_item("message", g.message())?;
+        Ok(d)
+    }
+
+    /// psi_i(t) for every time in `times`, (N, n) (eq. 13).
+    fn psi<'py>(&self, py: Python<'py>, times: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let ts = read_vec("times", times)?;
+        let n = self.inner.dof();
+        let mut out = Vec::with_capacity(ts.len() * n);
+        for &t in &ts {
+            for i in 0..n {
+                out.push(self.inner.performance(i).eval(t).psi);
+            }
+        }
+        rows_to_py(py, out, ts.len(), n)
+    }
+}
+
+controller_methods!(PyItsmc, "Itsmc");
+controller_methods!(PyPpItsmc, "PpItsmc");
+
+impl Arm {
+    pub(crate) fn default_arm() -> Arm {
+        Arm {
+            chain: std::sync::Arc::new(crate::model::SerialChain::default_arm()),
+        }
+    }
+}

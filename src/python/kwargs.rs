@@ -1,0 +1,95 @@
+//! Python keywords to serde structs through TOML, so that keywords and TOML
+//! files go through one deserializer: the same keys, the same refusals of
+//! unknown keys and wrong types, the same validation afterwards.
+
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+
+use super::errors::parameter_error;
+use numpy::{PyArray1, PyArrayMethods, PyUntypedArray};
+
+fn to_toml(key: &str, obj: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
+    if obj.is_instance_of::<PyBool>() {
+        return Ok(toml::Value::Boolean(obj.extract()?));
+    }
+    if obj.is_instance_of::<PyInt>() || obj.is_instance_of::<PyFloat>() {
+        return Ok(toml::Value::Float(obj.extract()?));
+    }
+    if obj.is_instance_of::<PyString>() {
+        return Ok(toml::Value::String(obj.extract()?));
+    }
+    if let Ok(d) = obj.cast::<PyDict>() {
+        let mut t = toml::Table::new();
+        for (k, v) in d.iter() {
+            let k: String = k
+                .extract()
+                .map_err(|_| parameter_error(format!("keys of `{key}` must be strings")))?;
+            let sub = format!("{key}.{k}");
+            t.insert(k, to_toml(&sub, &v)?);
+        }
+        return Ok(toml::Value::Table(t));
+    }
+    if let Ok(a) = obj.cast::<PyArray1<f64>>() {
+        let v = a.to_vec().map_err(|e| parameter_error(format!("`{key}`: {e}")))?;
+        return Ok(toml::Value::Array(v.into_iter().map(toml::Value::Float).collect()));
+    }
+    if obj.is_instance_of::<PyUntypedArray>() {
+        return Err(parameter_error(format!(
+            "`{key}` must be a float64 array or a list of numbers"
+        )));
+    }
+    if obj.is_instance_of::<PyList>() || obj.is_instance_of::<PyTuple>() {
+        let mut items = Vec::new();
+        for (i, item) in obj.try_iter()?.enumerate() {
+            items.push(to_toml(&format!("{key}[{i}]"), &item?)?);
+        }
+        return Ok(toml::Value::Array(items));
+    }
+    if obj.hasattr("dtype")? {
+        // numpy scalar
+        if let Ok(f) = obj.call_method0("__float__").and_then(|f| f.extract::<f64>()) {
+            return Ok(toml::Value::Float(f));
+        }
+    }
+    Err(parameter_error(format!(
+        "`{key}` has unsupported type {}",
+        obj.get_type().name()?
+    )))
+}
+
+/// `defaults` with the keywords laid over it, deserialized into `T`.
+/// Unknown keys and wrong types are refused by serde with the key named.
+pub(crate) fn merge<T: Serialize + DeserializeOwned>(
+    defaults: &T,
+    kwargs: Option<&Bound<'_, PyDict>>,
+    what: &str,
+) -> PyResult<T> {
+    let base = toml::Table::try_from(defaults).map_err(|e| parameter_error(format!("{what}: {e}")))?;
+    let mut entries = Vec::new();
+    if let Some(kw) = kwargs {
+        for (k, v) in kw.iter() {
+            let k: String = k.extract()?;
+            let value = to_toml(&k, &v)?;
+            entries.push((k, value));
+        }
+    }
+    let parse = |entries: &[(String, toml::Value)]| -> Result<T, String> {
+        let mut table = base.clone();
+        for (k, v) in entries {
+            table.insert(k.clone(), v.clone());
+        }
+        let text = toml::to_string(&table).map_err(|e| e.to_string())?;
+        toml::from_str::<T>(&text).map_err(|e| e.message().to_string())
+    };
+    parse(&entries).map_err(|msg| {
+        // Name the keyword: the first one that fails on its own.
+        let culprit = entries
+            .iter()
+            .find(|e| parse(std::slice::from_ref(e)).is_err())
+            .map(|(k, v)| format!(" (keyword `{k}` = {v})"))
+            .unwrap_or_default();
+        parameter_error(format!("{what}: {msg}{culprit}"))
+    })
+}
