@@ -29,4 +29,7 @@ pub mod trajectory;
 #[cfg(feature = "python")]
 mod python;
 
+#[cfg(feature = "python")]
+pub mod mujoco;
+
 pub use error::{Error, Result};

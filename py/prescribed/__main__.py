@@ -26,6 +26,16 @@ def _reproduce(args: argparse.Namespace) -> int:
     return 0 if res.all_ok else 1
 
 
+def _bench(args: argparse.Namespace) -> int:
+    from .bench import format_table, run_bench
+
+    res = run_bench(steps=args.steps, nsim=args.nsim, sweep_seconds=args.sweep_seconds,
+                    repeats=args.repeats, out=args.out)
+    print(format_table(res))
+    print(f"written to {args.out}")
+    return 0
+
+
 def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m prescribed", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -36,6 +46,14 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     p.add_argument("--overwrite", action="store_true", help="replace results already in --out")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.set_defaults(func=_reproduce)
+
+    p = sub.add_parser("bench", help="cost of the controlled step against MuJoCo's own")
+    p.add_argument("--steps", type=int, default=20000, help="steps per single episode (default 20000 = 20 s)")
+    p.add_argument("--nsim", type=int, default=1024, help="simulations in the sweep rows (default 1024)")
+    p.add_argument("--sweep-seconds", type=float, default=2.0, help="horizon of the sweep rows, s (default 2)")
+    p.add_argument("--repeats", type=int, default=3, help="best of this many runs (default 3)")
+    p.add_argument("--out", default="results/bench.json", help="JSON output (default results/bench.json)")
+    p.set_defaults(func=_bench)
 
     args = parser.parse_args(argv)
     try:

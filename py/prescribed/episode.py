@@ -80,16 +80,17 @@ def run_episode(
     steps: int,
     q0: np.ndarray,
     qd0: np.ndarray,
+    reference,
     psi_of_t,
-    cartesian_ref_of_t,
     label: str,
     progress: bool = False,
 ) -> EpisodeResult:
     """Run ``steps`` control steps from (q0, qd0) and log each.
 
-    ``psi_of_t(times) -> (N, n)`` gives the envelope logged beside the errors
-    (the PP-ITSMC's psi, also for the baseline); ``cartesian_ref_of_t(times) ->
-    (N, 3)`` the desired end-effector path.
+    ``reference`` is the loop's :class:`prescribed.IkTrajectory` (for the
+    desired Cartesian path in the log); ``psi_of_t(times) -> (N, n)`` gives
+    the envelope logged beside the errors (the PP-ITSMC's psi, also for the
+    baseline).
     """
     m, d = plant.model, plant.data
     n = plant.dof
@@ -144,12 +145,20 @@ def run_episode(
     if bar is not None:
         bar.close()
     data = buf[:done]
-    t = data[:, 0]
-    if done:
-        data[:, index["e1"]:index["e1"] + n] = data[:, i_q:i_q + n] - data[:, i_qref:i_qref + n]
-        data[:, index["psi1"]:index["psi1"] + n] = psi_of_t(t)
-        data[:, index["x_ref"]:index["x_ref"] + 3] = cartesian_ref_of_t(t)
-    t_end = float(t[-1]) if done else float("nan")
+    complete_log(data, index, n, reference, psi_of_t)
+    t_end = float(data[-1, 0]) if done else float("nan")
     if status == STATUS_ENVELOPE_EXIT:
         t_end = details.get("t", t_end)
     return EpisodeResult(label, cols, data, status, message, t_end, joint, details)
+
+
+def complete_log(data: np.ndarray, index: dict[str, int], n: int, reference, psi_of_t) -> None:
+    """Fill the derived columns of a log in place: e = q - q_ref, psi, and the
+    desired Cartesian path (shared by every way of running an episode)."""
+    if not data.shape[0]:
+        return
+    t = data[:, 0]
+    i_q, i_qref = index["q1"], index["q1_ref"]
+    data[:, index["e1"]:index["e1"] + n] = data[:, i_q:i_q + n] - data[:, i_qref:i_qref + n]
+    data[:, index["psi1"]:index["psi1"] + n] = psi_of_t(t)
+    data[:, index["x_ref"]:index["x_ref"] + 3] = reference.cartesian(t)

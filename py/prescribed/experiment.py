@@ -106,7 +106,7 @@ def run_paper_episodes(
     for label, _stem in CONTROLLERS:
         loop = ClosedLoop(ctrls[label], reference, effects)
         episodes[label] = run_episode(
-            plant, loop, cfg.steps, q0, qd0, pp_ctrl.psi, reference.cartesian, label, progress=progress
+            plant, loop, cfg.steps, q0, qd0, reference, pp_ctrl.psi, label, progress=progress
         )
     return episodes, arm, pp_ctrl
 

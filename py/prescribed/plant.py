@@ -33,6 +33,7 @@ def build_plant_model(
     path: Optional[str | Path] = None,
     timestep: Optional[float] = None,
     integrator: Optional[str] = None,
+    nuserdata: Optional[int] = None,
 ) -> mujoco.MjModel:
     """Compile the plant: MJCF -> MjSpec -> parameters applied -> MjModel.
 
@@ -56,6 +57,11 @@ def build_plant_model(
         if key not in names:
             raise PlantError(f"integrator must be one of {sorted(names)}, got {integrator!r}")
         spec.option.integrator = names[key]
+    # A diverging simulation must stay diverged (and keep its userdata) so it
+    # can be reported, not be silently reset to its initial state by MuJoCo.
+    spec.option.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_AUTORESET)
+    if nuserdata is not None:
+        spec.nuserdata = int(nuserdata)
     try:
         return spec.compile()
     except Exception as exc:  # MuJoCo raises ValueError with its own message
@@ -106,9 +112,10 @@ class MujocoPlant:
         path: Optional[str | Path] = None,
         timestep: Optional[float] = None,
         integrator: Optional[str] = None,
+        nuserdata: Optional[int] = None,
     ) -> "MujocoPlant":
         """Compile through MjSpec (see :func:`build_plant_model`) and wrap."""
-        return cls(build_plant_model(params, path, timestep, integrator))
+        return cls(build_plant_model(params, path, timestep, integrator, nuserdata))
 
     @property
     def dof(self) -> int:

@@ -11,6 +11,7 @@ mod config;
 mod controller;
 mod effects;
 mod errors;
+mod instep;
 mod kwargs;
 mod trajectory;
 
@@ -28,5 +29,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<effects::PyPlantEffects>()?;
     m.add_class::<config::PyExperimentConfig>()?;
     m.add_class::<closed_loop::PyClosedLoop>()?;
+    instep::register(m)?;
     Ok(())
 }

@@ -1,0 +1,235 @@
+"""The batch runner: many plants, one controller per simulation, the
+controller inside MuJoCo's step, on every core.
+
+:func:`run_batch` steps ``nsim`` simulations with :class:`mujoco.batch.Batch`
+(per-simulation models through ``set_models``) while :class:`prescribed.instep.InStep`
+has the Rust controller installed as ``mjcb_control``; each simulation's
+controller state and online metrics live in its userdata. It advances in
+chunks, and after each chunk drops the simulations that have ended:
+
+- ``envelope_exit``: the controller found an error at the edge of psi (time,
+  joint and values from the userdata);
+- ``diverged``: MuJoCo raised (``SimulationError``), a warning counter rose,
+  or the controller met a non-finite state;
+- ``ok``: ran the whole horizon.
+
+One failing simulation never stops the others. With ``record=True`` every
+step is recorded (for single episodes and worst cases); otherwise only the
+online metrics are kept. :func:`run_episode_fast` is one simulation of it and
+returns the same :class:`prescribed.episode.EpisodeResult` as the
+Python-driven reference loop.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Callable, Optional, Sequence
+
+import mujoco
+import mujoco.batch as mjbatch
+import numpy as np
+
+from ._core import ClosedLoop, PpItsmc
+from .episode import EpisodeResult, complete_log, log_columns
+from .instep import STATUS_NAMES, InStep, check_model, layout
+
+__all__ = ["BatchResult", "run_batch", "run_episode_fast"]
+
+_RECORD = ("qpos", "qvel", "ctrl", "qfrc_applied", "site_xpos", "userdata")
+_TIME = int(mujoco.mjtState.mjSTATE_TIME)
+
+
+@dataclass
+class BatchResult:
+    """Per-simulation outcome of :func:`run_batch`."""
+
+    status: list[str]
+    message: list[str]
+    t_end: np.ndarray
+    exit_joint: np.ndarray  # 1-based, 0 where not an envelope exit
+    exit_values: np.ndarray  # (nsim, 3): e, psi, v at an exit; NaN otherwise
+    steps_done: np.ndarray
+    metrics: dict[str, np.ndarray]  # online metrics, each (nsim, n)
+    userdata: np.ndarray  # (nsim, nuserdata) at the end
+    records: Optional[dict[str, np.ndarray]] = None  # (nsim, steps, ...) with record=True
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def nsim(self) -> int:
+        return len(self.status)
+
+
+def run_batch(
+    models: mujoco.MjModel | Sequence[mujoco.MjModel],
+    loops: Sequence[ClosedLoop],
+    slots: Sequence[int],
+    q0: np.ndarray,
+    qd0: np.ndarray,
+    steps: int,
+    envelope: PpItsmc | Sequence[PpItsmc],
+    transient: float,
+    *,
+    chunk: int = 1000,
+    nthread: int = 0,
+    record: bool = False,
+    on_chunk: Optional[Callable[[int, int], None]] = None,
+) -> BatchResult:
+    """Run ``len(slots)`` simulations for ``steps`` steps; simulation i runs
+    ``loops[slots[i]]`` on ``models[i]`` (or the one model) from
+    ``(q0[i], qd0[i])``. ``on_chunk(steps_done, nactive)`` is called after each chunk.
+    """
+    slots = np.asarray(slots, dtype=np.int64)
+    nsim = int(slots.size)
+    if nsim == 0:
+        raise ValueError("run_batch needs at least one simulation")
+    if not loops:
+        raise ValueError("run_batch needs at least one closed loop")
+    if slots.min() < 0 or slots.max() >= len(loops):
+        raise ValueError(f"slots must lie in [0, {len(loops)}), got [{slots.min()}, {slots.max()}]")
+    if int(steps) <= 0 or int(chunk) <= 0:
+        raise ValueError(f"steps and chunk must be > 0, got {steps} and {chunk}")
+    n = loops[0].dof
+    model_list = [models] * nsim if isinstance(models, mujoco.MjModel) else list(models)
+    if len(model_list) != nsim:
+        raise ValueError(f"got {len(model_list)} models for {nsim} simulations")
+    for m in {id(m): m for m in model_list}.values():
+        check_model(m, n)
+    q0 = np.broadcast_to(np.asarray(q0, dtype=float), (nsim, n))
+    qd0 = np.broadcast_to(np.asarray(qd0, dtype=float), (nsim, n))
+    lay = layout(n)
+    hdr = lay["header"]
+    total = int(lay["total"])
+
+    b = mjbatch.Batch(model_list[0], nsim, nthread=nthread)
+    if not isinstance(models, mujoco.MjModel):
+        b.set_models(model_list)
+    status = np.zeros(nsim, dtype=np.int64)  # 0 running/ok, 1 exit, 2 error, 3 time, 4 diverged
+    message = [""] * nsim
+    steps_done = np.zeros(nsim, dtype=np.int64)
+    records: Optional[dict[str, np.ndarray]] = None
+    if record:
+        d0 = mujoco.MjData(model_list[0])
+        records = {
+            name: np.full((nsim, steps) + np.shape(getattr(d0, name))[:], np.nan)
+            for name in _RECORD
+        }
+        records["time"] = np.full((nsim, steps), np.nan)
+    with InStep(loops, envelope, transient) as ins:
+        b.reset(stage=int(mujoco.mjtStage.mjSTAGE_NONE))
+        qpos, qvel, ud = b.bind("qpos"), b.bind("qvel"), b.bind("userdata")
+        qpos[:] = q0
+        qvel[:] = qd0
+        ud[:, :total] = ins.initial_userdata(slots)
+        active = np.arange(nsim)
+        warn0 = b.warning[:, :, 0].copy()
+        done = 0
+        while done < steps and active.size:
+            k = min(int(chunk), steps - done)
+            failed = np.zeros(0, dtype=np.int64)
+            try:
+                if record:
+                    out = b.rollout(k, record=[*_RECORD, _TIME], ids=active)
+                    for name in _RECORD:
+                        records[name][active, done:done + k] = out[name]
+                    records["time"][active, done:done + k] = out[_TIME][..., 0]
+                else:
+                    b.step(ids=active, nstep=k)
+            except mjbatch.SimulationError as exc:
+                failed = np.asarray(exc.ids, dtype=np.int64)
+                for i in failed:
+                    status[i] = 4
+                    message[i] = f"MuJoCo raised: {b.error(int(i))}"
+            done += k
+            udv = np.asarray(ud)
+            st = udv[active, hdr["status"]].astype(np.int64)
+            warned = (b.warning[active, :, 0] > warn0[active]).any(axis=1)
+            for j, i in enumerate(active):
+                if status[i] == 4:
+                    continue
+                if warned[j]:
+                    names = [mujoco.mjtWarning(w).name for w in np.flatnonzero(b.warning[i, :, 0] > warn0[i])]
+                    status[i] = 4
+                    message[i] = f"MuJoCo warning(s) {names}"
+                elif st[j] == 2:
+                    status[i] = 4
+                    message[i] = "non-finite state or controller error (diverged)"
+                elif st[j] != 0:
+                    status[i] = st[j]
+            steps_done[active] = udv[active, hdr["calls"]].astype(np.int64)
+            active = active[status[active] == 0]
+            if on_chunk is not None:
+                on_chunk(done, int(active.size))
+        ins.check(allow_uninitialised=bool((status == 4).any()))
+        final_ud = np.array(ud)
+    from ._core import instep_metrics
+
+    mets = instep_metrics(np.ascontiguousarray(final_ud[:, :total]), n)
+    names = []
+    t_end = np.full(nsim, np.nan)
+    exit_joint = np.zeros(nsim, dtype=np.int64)
+    exit_values = np.full((nsim, 3), np.nan)
+    for i in range(nsim):
+        s = int(status[i])
+        names.append("diverged" if s == 4 else STATUS_NAMES[s])
+        if s == 1:
+            t_end[i] = final_ud[i, hdr["exit_t"]]
+            exit_joint[i] = int(final_ud[i, hdr["exit_joint"]])
+            exit_values[i] = final_ud[i, [hdr["exit_e"], hdr["exit_psi"], hdr["exit_v"]]]
+            message[i] = (
+                f"envelope exit at t = {t_end[i]:.6g} s on joint {exit_joint[i]}: "
+                f"e = {exit_values[i, 0]:.6g}, psi = {exit_values[i, 1]:.6g}, v = {exit_values[i, 2]:.6g}"
+            )
+        else:
+            t_end[i] = final_ud[i, hdr["t_last"]]
+    return BatchResult(names, message, t_end, exit_joint, exit_values, steps_done, mets, final_ud, records)
+
+
+def run_episode_fast(
+    plant,
+    loop: ClosedLoop,
+    steps: int,
+    q0: np.ndarray,
+    qd0: np.ndarray,
+    reference,
+    psi_of_t,
+    label: str,
+    envelope: PpItsmc,
+    transient: float = 2.0,
+) -> EpisodeResult:
+    """One episode on the fast path (the controller inside MuJoCo's step),
+    logged exactly like :func:`prescribed.episode.run_episode`: row k is the
+    state before step k, the torque and applied force of step k, and the
+    end-effector position of that state. ``plant.model`` must have
+    ``nuserdata >= userdata_size(n)``."""
+    res = run_batch(plant.model, [loop], [0], q0, qd0, steps, envelope, transient, chunk=steps, nthread=1, record=True)
+    n = loop.dof
+    sig_off, _ = layout(n)["blocks"]["signals"]
+    names = loop.signal_names
+    cols = log_columns(n, names)
+    idx = {c: k for k, c in enumerate(cols)}
+    rec = {k: v[0] for k, v in res.records.items()}
+    done = int(res.steps_done[0])
+    data = np.full((done, len(cols)), np.nan)
+    before = max(done - 1, 0)  # record j is the state after step j
+    data[:, 0] = np.concatenate([[0.0], rec["time"][:before]])[:done]
+    data[:, idx["q1"]:idx["q1"] + n] = np.vstack([np.asarray(q0, float)[None, :], rec["qpos"][:before]])[:done]
+    data[:, idx["qd1"]:idx["qd1"] + n] = np.vstack([np.asarray(qd0, float)[None, :], rec["qvel"][:before]])[:done]
+    data[:, idx["tau1"]:idx["tau1"] + n] = rec["ctrl"][:done]
+    data[:, idx["applied1"]:idx["applied1"] + n] = rec["qfrc_applied"][:done]
+    data[:, idx["x"]:idx["x"] + 3] = rec["site_xpos"][:done, plant.site_id]
+    sig = rec["userdata"][:done, sig_off:sig_off + len(names)]
+    for j, s in enumerate(names):
+        if idx[s] > idx["z_ref"]:  # the controller's own columns (psi is filled below)
+            data[:, idx[s]] = sig[:, j]
+    q_ref, qd_ref, _ = reference.sample(data[:, 0])
+    data[:, idx["q1_ref"]:idx["q1_ref"] + n] = q_ref
+    data[:, idx["qd1_ref"]:idx["qd1_ref"] + n] = qd_ref
+    complete_log(data, idx, n, reference, psi_of_t)
+    status = res.status[0]
+    t_end = float(res.t_end[0])
+    joint = int(res.exit_joint[0]) or None
+    details = {}
+    if status == "envelope_exit":
+        e, psi, v = res.exit_values[0]
+        details = {"t": t_end, "e": float(e), "psi": float(psi), "v": float(v)}
+    return EpisodeResult(label, cols, data, status, res.message[0], t_end, joint, details)

@@ -1,0 +1,301 @@
+"""``python -m prescribed bench``: what a controlled step costs, against
+MuJoCo's own cost, all measured in one run (the machine is shared and
+noisy: ratios within one run are what to quote).
+
+Rows (µs per simulation step, and the ratio to the bare native loop):
+
+- ``bare native``: a C loop of ``mj_step`` (``mujoco.batch``, one simulation, one thread);
+- ``bare python``: a Python ``for`` loop of ``mujoco.mj_step``;
+- ``python-driven closed loop``: the same loop with ``ClosedLoop.step`` (Rust
+  PP-ITSMC, reference and plant effects) writing into ``d.ctrl`` and
+  ``d.qfrc_applied`` before each ``mj_step``;
+- ``native closed loop``: the C loop with the Rust controller inside MuJoCo's
+  step (``mjcb_control``), one simulation;
+- ``numpy controller loop``: the Python loop with the same PP-ITSMC law written
+  in numpy (its RNEA too);
+- ``sweep, no control`` / ``sweep, controlled``: ``nsim`` perturbed plants
+  (masses x U(0.8, 1.2)) on every core with ``mujoco.batch``, without and
+  with the in-step controller (one controller state per simulation).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import time
+from pathlib import Path
+from typing import Callable
+
+import mujoco
+import mujoco.batch as mjbatch
+import numpy as np
+
+from . import io
+from ._core import Arm, ClosedLoop, ExperimentConfig
+from .instep import InStep, userdata_size
+from .mjcf import PlantParams
+from .plant import MujocoPlant, build_plant_model
+
+__all__ = ["run_bench", "numpy_pp_itsmc_step"]
+
+
+def _best(fn: Callable[[], None], repeats: int) -> float:
+    """Best wall time of ``repeats`` runs, seconds (least disturbed by noise)."""
+    best = float("inf")
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+class _NumpyPpItsmc:
+    """The PP-ITSMC law (MATH.md) in numpy, for the cost comparison only."""
+
+    def __init__(self, arm: Arm, p: dict) -> None:
+        import tomllib
+
+        chain = tomllib.loads(arm.to_toml())
+        self.links = []
+        for l in chain["links"]:
+            xx, yy, zz, xy, xz, yz = l["inertia"]
+            ax = np.array(l["axis"], float)
+            self.links.append(
+                (np.array(l["origin"], float), ax / np.linalg.norm(ax), l["mass"], np.array(l["com"], float),
+                 np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]]))
+            )
+        self.g = np.array(chain.get("gravity", [0, 0, -9.81]), float)
+        self.p = {k: np.asarray(v, float) for k, v in p.items()}
+        n = len(self.links)
+        self.i_s = np.zeros(n)
+        self.i_r = np.zeros(n)
+        self.phi = self.p["phi0"].copy()
+        self.f_s = np.zeros(n)
+        self.f_r = np.zeros(n)
+        self.phi_rate = np.zeros(n)
+        self.t_prev = None
+
+    @staticmethod
+    def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+    @staticmethod
+    def _rot(a: np.ndarray, th: float) -> np.ndarray:
+        k = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
+        return np.eye(3) + np.sin(th) * k + (1 - np.cos(th)) * (k @ k)
+
+    def _rnea(self, q, qd, qdd) -> np.ndarray:
+        n = len(self.links)
+        w = np.zeros(3)
+        al = np.zeros(3)
+        a = -self.g
+        rs, fs, ns = [], [], []
+        for i, (o, ax, m, c, inertia) in enumerate(self.links):
+            r = self._rot(ax, q[i])
+            rt = r.T
+            wp = rt @ w
+            a = rt @ (a + self._cross(al, o) + self._cross(w, self._cross(w, o)))
+            al = rt @ al + ax * qdd[i] + self._cross(wp, ax * qd[i])
+            w = wp + ax * qd[i]
+            ac = a + self._cross(al, c) + self._cross(w, self._cross(w, c))
+            rs.append(r)
+            fs.append(m * ac)
+            ns.append(inertia @ al + self._cross(w, inertia @ w))
+        tau = np.zeros(n)
+        f = np.zeros(3)
+        nn = np.zeros(3)
+        for i in reversed(range(n)):
+            o, ax, m, c, _ = self.links[i]
+            if i + 1 < n:
+                rc = rs[i + 1]
+                fc = rc @ f
+                nc = rc @ nn + self._cross(self.links[i + 1][0], fc)
+            else:
+                fc = np.zeros(3)
+                nc = np.zeros(3)
+            f = fs[i] + fc
+            nn = ns[i] + self._cross(c, fs[i]) + nc
+            tau[i] = ax @ nn
+        return tau
+
+    def torque(self, t, q, qd, q_ref, qd_ref, qdd_ref) -> np.ndarray:
+        p = self.p
+        dt = 0.0 if self.t_prev is None else t - self.t_prev
+        self.i_s += self.f_s * dt
+        self.i_r += self.f_r * dt
+        self.phi += self.phi_rate * dt
+        a0 = (p["psi0"] - p["psi_inf"]) * np.exp(-p["mu"] * t)
+        psi, dpsi, ddpsi = a0 + p["psi_inf"], -p["mu"] * a0, p["mu"] ** 2 * a0
+        e, de = q - q_ref, qd - qd_ref
+        dl, du = p["delta_l"], p["delta_u"]
+        v = e / psi
+        pi1 = 0.5 * np.log((v + dl) / (du - v))
+        r = 0.5 * (1 / (v + dl) - 1 / (v - du))
+        dr = 0.5 * (1 / (v - du) ** 2 - 1 / (v + dl) ** 2)
+        xi = r / psi
+        th1 = de - e * dpsi / psi
+        th2 = -de * dpsi / psi - e * ddpsi / psi + e * dpsi**2 / psi**2
+        dxi = (-dpsi / psi**2) * r + (th1 / psi**2) * dr
+        dpi1 = xi * th1
+        sig = np.abs(dpi1) ** p["w"] * np.sign(dpi1)
+        s = p["kp"] * pi1 + self.i_s + dpi1
+        a1, a2, a3, a4 = p["alpha10"] * np.sqrt(self.phi), p["alpha20"] * self.phi, p["alpha30"] * self.phi, p["alpha40"] * self.phi**2
+        uar = a1 * np.sqrt(np.abs(s)) * np.sign(s) + a2 * s + self.i_r
+        acc = (dxi * th1 + p["kp"] * dpi1 + p["ki1"] * pi1 + p["ki2"] * sig + uar) / xi + th2 - qdd_ref
+        tau = self._rnea(q, qd, -acc)
+        self.f_s = p["ki1"] * pi1 + p["ki2"] * sig
+        self.f_r = a3 * np.sign(s) + a4 * s
+        self.phi_rate = np.where(np.abs(s) >= p["delta_s"], p["eta"], 0.0)
+        self.t_prev = t
+        return tau
+
+
+def numpy_pp_itsmc_step(arm: Arm, params: dict) -> _NumpyPpItsmc:
+    """A numpy PP-ITSMC (same law, same discrete-time convention as the Rust one)."""
+    return _NumpyPpItsmc(arm, params)
+
+
+def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, repeats: int = 3,
+              out: str | Path = "results/bench.json", seed: int = 0) -> dict:
+    cfg = ExperimentConfig.default()
+    arm = Arm.default()
+    n = arm.dof
+    reference = cfg.trajectory(arm)
+    effects = cfg.plant_effects(n)
+    pp_ctrl = cfg.pp_itsmc(arm)
+    nud = userdata_size(n)
+    model = build_plant_model(PlantParams(mass_scale=1.3), timestep=0.001, nuserdata=nud)
+    q_ref0, _, _ = reference.reference(0.0)
+    q0 = q_ref0 + np.array([0.2, -0.1, 0.15])
+    qd0 = np.zeros(n)
+    rows: dict[str, float] = {}
+
+    def reset(d):
+        mujoco.mj_resetData(model, d)
+        d.qpos[:] = q0
+        d.qvel[:] = qd0
+
+    # bare native
+    b1 = mjbatch.Batch(model, 1, nthread=1)
+
+    def bare_native():
+        b1.reset(stage=0)
+        b1.bind("qpos")[:] = q0
+        b1.step(nstep=steps)
+
+    rows["bare native"] = _best(bare_native, repeats) / steps
+
+    d = mujoco.MjData(model)
+
+    def bare_python():
+        reset(d)
+        step = mujoco.mj_step
+        for _ in range(steps):
+            step(model, d)
+
+    rows["bare python"] = _best(bare_python, repeats) / steps
+
+    loop = ClosedLoop(pp_ctrl, reference, effects)
+
+    def python_driven():
+        reset(d)
+        loop.reset()
+        qpos, qvel, ctrl, qfrc = d.qpos, d.qvel, d.ctrl, d.qfrc_applied
+        st = loop.step
+        mj = mujoco.mj_step
+        for _ in range(steps):
+            st(d.time, qpos, qvel, ctrl, qfrc)
+            mj(model, d)
+
+    rows["python-driven closed loop"] = _best(python_driven, repeats) / steps
+
+    with InStep([loop], pp_ctrl, 2.0) as ins:
+        ud0 = ins.initial_userdata([0])
+
+        def native_closed():
+            b1.reset(stage=0)
+            b1.bind("qpos")[:] = q0
+            b1.bind("userdata")[:, : ud0.shape[1]] = ud0
+            b1.step(nstep=steps)
+
+        rows["native closed loop"] = _best(native_closed, repeats) / steps
+        ins.check()
+
+    import tomllib
+
+    params = tomllib.loads(cfg.to_toml())["pp_itsmc"]
+    npc = numpy_pp_itsmc_step(arm, params)
+    nsteps_np = max(steps // 10, 200)
+
+    def numpy_loop():
+        nonlocal npc
+        reset(d)
+        npc = numpy_pp_itsmc_step(arm, params)
+        for _ in range(nsteps_np):
+            t = d.time
+            qr, qdr, qddr = reference.reference(t)
+            d.ctrl[:] = npc.torque(t, d.qpos.copy(), d.qvel.copy(), qr, qdr, qddr)
+            effects.applied_into(t, d.qpos, d.qvel, d.qfrc_applied)
+            mujoco.mj_step(model, d)
+
+    rows["numpy controller loop"] = _best(numpy_loop, repeats) / nsteps_np
+
+    # sweep of perturbed plants
+    rng = np.random.default_rng(seed)
+    sweep_steps = int(round(sweep_seconds / 0.001))
+    t0 = time.perf_counter()
+    models = [
+        build_plant_model(PlantParams(mass_scale=float(s)), timestep=0.001, nuserdata=nud)
+        for s in rng.uniform(0.8, 1.2, nsim)
+    ]
+    build_s = time.perf_counter() - t0
+    bs = mjbatch.Batch(models[0], nsim, nthread=0)
+    bs.set_models(models)
+
+    def sweep_bare():
+        bs.reset(stage=0)
+        bs.bind("qpos")[:] = q0
+        bs.step(nstep=sweep_steps)
+
+    rows["sweep, no control (per sim-step)"] = _best(sweep_bare, repeats) / (sweep_steps * nsim)
+    with InStep([loop], pp_ctrl, 2.0) as ins:
+        udn = ins.initial_userdata([0] * nsim)
+
+        def sweep_ctrl():
+            bs.reset(stage=0)
+            bs.bind("qpos")[:] = q0
+            bs.bind("userdata")[:, : udn.shape[1]] = udn
+            bs.step(nstep=sweep_steps)
+
+        rows["sweep, controlled (per sim-step)"] = _best(sweep_ctrl, repeats) / (sweep_steps * nsim)
+        ins.check()
+
+    base = rows["bare native"]
+    sweep_base = rows["sweep, no control (per sim-step)"]
+    table = []
+    for name, sec in rows.items():
+        ref = sweep_base if name.startswith("sweep") else base
+        table.append({"path": name, "us_per_step": sec * 1e6, "ratio": sec / ref,
+                      "ratio_to": "sweep, no control" if name.startswith("sweep") else "bare native"})
+    result = {
+        "command": "python -m prescribed bench",
+        "steps": steps,
+        "nsim": nsim,
+        "sweep_seconds": sweep_seconds,
+        "repeats": repeats,
+        "timing": "best of repeats, wall clock",
+        "plant_build_seconds_for_sweep": build_s,
+        "rows": table,
+        "machine": {"platform": platform.platform(), "cpus": os.cpu_count(), "processor": platform.processor()},
+        "versions": {"mujoco": mujoco.__version__, "numpy": np.__version__},
+    }
+    io.atomic_write_json(out, result)
+    return result
+
+
+def format_table(result: dict) -> str:
+    lines = [f"{'path':36s} {'µs/step':>10s} {'ratio':>8s}  (to)"]
+    for r in result["rows"]:
+        lines.append(f"{r['path']:36s} {r['us_per_step']:10.3f} {r['ratio']:8.3f}  ({r['ratio_to']})")
+    return "\n".join(lines)

@@ -1,0 +1,131 @@
+"""The controller inside MuJoCo's step: scoped installation of the Rust
+``mjcb_control`` callback.
+
+MuJoCo's control callback is process-wide: :class:`InStep` installs it for
+the duration of a ``with`` block and removes it on the way out, whatever
+happens inside. It refuses to install twice, refuses a MuJoCo library other
+than the one whose headers gave the struct offsets, and :meth:`InStep.check`
+raises if the callback met a model or data it was not configured for (too
+small ``nuserdata``, another joint count, RK4, userdata not initialised).
+
+Each simulation's controller state, latest signals and online metrics live in
+its ``mjData.userdata`` (:func:`layout`), so ``mujoco.batch`` runs the
+callback on its own threads with one independent controller per simulation.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import threading
+from typing import Optional, Sequence
+
+import mujoco
+import numpy as np
+
+from . import _core
+from ._core import ClosedLoop, ConfigError, PpItsmc
+
+__all__ = ["InStep", "InStepError", "layout", "userdata_size", "check_model", "STATUS_NAMES"]
+
+_CALLBACK_TYPE = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_void_p)
+_lock = threading.Lock()
+
+#: userdata status codes.
+STATUS_NAMES = {0: "ok", 1: "envelope_exit", 2: "error", 3: "time_backwards"}
+
+
+class InStepError(ConfigError):
+    """The in-step controller cannot be installed or met a model it was not built for."""
+
+
+def layout(n: int) -> dict:
+    """The userdata layout for ``n`` joints (total size, header slots, blocks)."""
+    return _core.instep_layout(n)
+
+
+def userdata_size(n: int) -> int:
+    """``nuserdata`` a model of ``n`` joints needs for the in-step controller."""
+    return int(layout(n)["total"])
+
+
+def check_model(m: mujoco.MjModel, n: int) -> None:
+    """Raise :class:`InStepError` unless ``m`` fits the in-step controller."""
+    need = userdata_size(n)
+    if not (m.nq == m.nv == m.nu == n):
+        raise InStepError(f"model has nq={m.nq}, nv={m.nv}, nu={m.nu}; the controller has {n} joints")
+    if m.nuserdata < need:
+        raise InStepError(
+            f"model has nuserdata={m.nuserdata}, the in-step controller needs {need} "
+            "(build it with PlantParams(nuserdata=userdata_size(n)))"
+        )
+    if m.opt.integrator == mujoco.mjtIntegrator.mjINT_RK4:
+        raise InStepError(
+            "RK4 calls mjcb_control four times per step; the in-step controller supports "
+            "Euler, implicit and implicitfast only"
+        )
+
+
+class InStep:
+    """``with InStep(loops, envelope, transient) as ins:`` — the callback is
+    installed inside the block.
+
+    ``loops`` are :class:`prescribed.ClosedLoop` objects, one per *slot*; a
+    simulation runs the slot written in its userdata (:meth:`initial_userdata`).
+    ``envelope`` is the PP-ITSMC whose psi(t) and psi_inf the online metrics
+    use (one for all, or one per slot).
+    """
+
+    def __init__(
+        self,
+        loops: Sequence[ClosedLoop],
+        envelope: PpItsmc | Sequence[PpItsmc],
+        transient: float = 2.0,
+    ) -> None:
+        self.loops = list(loops)
+        self.envelopes = [envelope] if isinstance(envelope, PpItsmc) else list(envelope)
+        self.transient = float(transient)
+        self.n = self.loops[0].dof if self.loops else 0
+        self._fn: Optional[ctypes._CFuncPtr] = None
+
+    def __enter__(self) -> "InStep":
+        with _lock:
+            if _core.instep_installed():
+                raise InStepError("the in-step controller is already installed (mjcb_control is process-wide)")
+            _core.instep_check_version(mujoco.mj_version())
+            if mujoco.get_mjcb_control() is not None:
+                raise InStepError("another mjcb_control callback is installed; refusing to replace it")
+            _core.instep_install(self.loops, self.envelopes, self.transient)
+            try:
+                self._fn = _CALLBACK_TYPE(_core.instep_callback_address())
+                mujoco.set_mjcb_control(self._fn)
+            except BaseException:
+                _core.instep_uninstall()
+                raise
+        return self
+
+    def __exit__(self, *exc) -> None:
+        with _lock:
+            mujoco.set_mjcb_control(None)
+            _core.instep_uninstall()
+            self._fn = None
+
+    def initial_userdata(self, slots: Sequence[int]) -> np.ndarray:
+        """Initial userdata rows, (len(slots), total)."""
+        return _core.instep_initial_userdata([int(s) for s in slots])
+
+    def check(self, allow_uninitialised: bool = False) -> None:
+        """Raise if the callback refused any call since installation: a model
+        it was not configured for, or (unless ``allow_uninitialised``, for runs
+        where MuJoCo reset a diverged simulation) a data never initialised."""
+        refused = _core.instep_refused_calls()
+        if refused:
+            raise InStepError(
+                f"the in-step controller refused {refused} callback call(s): a model it was not "
+                "configured for (joint count, nuserdata or RK4) was stepped while it was installed"
+            )
+        uninit = _core.instep_uninitialised_calls()
+        if uninit and not allow_uninitialised:
+            raise InStepError(
+                f"the in-step controller met {uninit} call(s) on data whose userdata was not "
+                "initialised with InStep.initial_userdata(); those steps ran without control"
+            )

@@ -1,0 +1,341 @@
+//! The `mjcb_control` callback and its process-wide configuration.
+//!
+//! [`install`] publishes a [`Registry`] (the configured closed loops, one
+//! per "slot") under a new generation number; [`control_callback`] reads
+//! only that number on its hot path and keeps, per thread, its own clones of
+//! the closed loops it has run. A simulation's controller state lives in its
+//! `userdata`, restored before and saved after each step, so simulations
+//! never share mutable state and threads take no lock.
+//!
+//! A model or data the registry was not configured for (too small
+//! `nuserdata`, another joint count, RK4, userdata without the magic number)
+//! is left untouched and counted in [`refused_calls`]; the Python side checks
+//! that count after every run and raises.
+
+use std::cell::RefCell;
+use std::ffi::c_void;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
+
+use super::layout::{self, DataView};
+use super::online::{self, MetricSettings};
+use super::userdata::{slot, status, Layout, MAGIC};
+use crate::closed_loop::ClosedLoop;
+use crate::control::Controller;
+use crate::error::Error;
+use crate::performance::{PerformanceFunction, PsiValue};
+
+/// One configured closed loop and the envelope its metrics are taken against.
+#[derive(Debug, Clone)]
+pub struct Slot {
+    /// The loop (its controller's current state is the initial state).
+    pub closed_loop: ClosedLoop,
+    /// psi per joint for the envelope margin.
+    pub psi: Vec<PerformanceFunction>,
+    /// Settling band per joint (psi_inf).
+    pub band: Vec<f64>,
+}
+
+/// Everything the callback runs.
+#[derive(Debug)]
+pub struct Registry {
+    /// Joints.
+    pub n: usize,
+    /// Userdata layout.
+    pub layout: Layout,
+    /// The configured loops.
+    pub slots: Vec<Slot>,
+    /// Metric settings.
+    pub settings: MetricSettings,
+}
+
+static GENERATION: AtomicU64 = AtomicU64::new(0);
+static NEXT_GENERATION: AtomicU64 = AtomicU64::new(1);
+static REFUSED: AtomicU64 = AtomicU64::new(0);
+static UNINITIALISED: AtomicU64 = AtomicU64::new(0);
+static REGISTRY: Mutex<Option<Arc<Registry>>> = Mutex::new(None);
+
+/// Publishes `registry`; refuses if one is installed already.
+pub fn install(registry: Registry) -> Result<u64, String> {
+    let mut guard = REGISTRY
+        .lock()
+        .map_err(|_| "registry lock poisoned".to_string())?;
+    if guard.is_some() {
+        return Err(
+            "the in-step controller is already installed: uninstall it first \
+                    (mjcb_control is process-wide)"
+                .into(),
+        );
+    }
+    if registry.slots.is_empty() {
+        return Err("no closed loops to install".into());
+    }
+    let gen = NEXT_GENERATION.fetch_add(1, Ordering::Relaxed);
+    *guard = Some(Arc::new(registry));
+    REFUSED.store(0, Ordering::Relaxed);
+    UNINITIALISED.store(0, Ordering::Relaxed);
+    GENERATION.store(gen, Ordering::Release);
+    Ok(gen)
+}
+
+/// Withdraws the registry; `false` if none was installed.
+pub fn uninstall() -> bool {
+    let mut guard = REGISTRY.lock().unwrap_or_else(|e| e.into_inner());
+    GENERATION.store(0, Ordering::Release);
+    guard.take().is_some()
+}
+
+/// The installed registry, if any.
+pub fn installed() -> Option<Arc<Registry>> {
+    REGISTRY.lock().ok().and_then(|g| g.clone())
+}
+
+/// Callback calls refused since the last install: a model it was not
+/// configured for (joints, nuserdata, RK4), or no configuration installed.
+pub fn refused_calls() -> u64 {
+    REFUSED.load(Ordering::Relaxed)
+}
+
+/// Callback calls on a data whose userdata was not initialised (no magic
+/// number or a slot out of range): a simulation never set up, or one that
+/// MuJoCo reset.
+pub fn uninitialised_calls() -> u64 {
+    UNINITIALISED.load(Ordering::Relaxed)
+}
+
+/// How one call went.
+enum Call {
+    Done,
+    Refused,
+    Uninitialised,
+}
+
+struct Cache {
+    generation: u64,
+    registry: Option<Arc<Registry>>,
+    loops: Vec<Option<ClosedLoop>>,
+    tau: Vec<f64>,
+    applied: Vec<f64>,
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    e: Vec<f64>,
+    psi: Vec<PsiValue>,
+}
+
+thread_local! {
+    static CACHE: RefCell<Cache> = const { RefCell::new(Cache {
+        generation: 0,
+        registry: None,
+        loops: Vec::new(),
+        tau: Vec::new(),
+        applied: Vec::new(),
+        q: Vec::new(),
+        qd: Vec::new(),
+        e: Vec::new(),
+        psi: Vec::new(),
+    }) };
+}
+
+/// The C-ABI control callback (`mjfGeneric`): `void cb(const mjModel*, mjData*)`.
+///
+/// # Safety
+/// Called by MuJoCo with live model and data pointers of the header version
+/// (the Python installer checks the version before installing it).
+pub unsafe extern "C" fn control_callback(m: *const c_void, d: *mut c_void) {
+    let gen = GENERATION.load(Ordering::Acquire);
+    if gen == 0 || m.is_null() || d.is_null() {
+        REFUSED.fetch_add(1, Ordering::Relaxed);
+        return;
+    }
+    let outcome = std::panic::catch_unwind(|| {
+        CACHE.with(|cell| {
+            let mut cache = cell.borrow_mut();
+            if cache.generation != gen {
+                refill(&mut cache, gen);
+            }
+            // SAFETY: forwarded from the caller's contract.
+            unsafe { step_one(&mut cache, m as *const u8, d as *mut u8) }
+        })
+    });
+    match outcome {
+        Ok(Call::Done) => {}
+        Ok(Call::Uninitialised) => {
+            UNINITIALISED.fetch_add(1, Ordering::Relaxed);
+        }
+        Ok(Call::Refused) | Err(_) => {
+            REFUSED.fetch_add(1, Ordering::Relaxed);
+        }
+    }
+}
+
+fn refill(cache: &mut Cache, gen: u64) {
+    let reg = installed();
+    let n = reg.as_ref().map_or(0, |r| r.n);
+    cache.loops = reg
+        .as_ref()
+        .map_or_else(Vec::new, |r| vec![None; r.slots.len()]);
+    cache.registry = reg;
+    cache.generation = gen;
+    cache.tau = vec![0.0; n];
+    cache.applied = vec![0.0; n];
+    cache.q = vec![0.0; n];
+    cache.qd = vec![0.0; n];
+    cache.e = vec![0.0; n];
+    cache.psi = vec![
+        PsiValue {
+            psi: 1.0,
+            dpsi: 0.0,
+            ddpsi: 0.0
+        };
+        n
+    ];
+}
+
+/// One control step of one simulation.
+unsafe fn step_one(cache: &mut Cache, m: *const u8, d: *mut u8) -> Call {
+    // Borrow, never clone, the registry here: an Arc clone per call would
+    // bounce its reference count between the batch's threads.
+    let Cache {
+        registry,
+        loops,
+        tau,
+        applied,
+        q,
+        qd,
+        e,
+        psi,
+        ..
+    } = cache;
+    let Some(reg) = registry.as_deref() else {
+        return Call::Refused;
+    };
+    let n = reg.n;
+    let lay = reg.layout;
+    let mv = layout::model_view(m);
+    if mv.nq != n as i64
+        || mv.nv != n as i64
+        || mv.nu != n as i64
+        || mv.nuserdata < lay.total as i64
+        || mv.integrator == layout::rk4()
+    {
+        return Call::Refused;
+    }
+    let dv: DataView = layout::data_view(d);
+    let ud = std::slice::from_raw_parts_mut(dv.userdata, mv.nuserdata as usize);
+    if ud[slot::MAGIC] != MAGIC {
+        return Call::Uninitialised;
+    }
+    let k = ud[slot::SLOT];
+    if !(k >= 0.0 && (k as usize) < reg.slots.len() && k.fract() == 0.0) {
+        return Call::Uninitialised;
+    }
+    let k = k as usize;
+    let ctrl = std::slice::from_raw_parts_mut(dv.ctrl, n);
+    let applied_out = std::slice::from_raw_parts_mut(dv.qfrc_applied, n);
+    if ud[slot::STATUS] != status::RUNNING {
+        ctrl.fill(0.0);
+        applied_out.fill(0.0);
+        return Call::Done;
+    }
+    let t = *dv.time;
+    let calls = ud[slot::CALLS];
+    let repeat = calls > 0.0 && t == ud[slot::T_LAST];
+    if calls > 0.0 && t < ud[slot::T_LAST] {
+        ud[slot::STATUS] = status::TIME_BACKWARDS;
+        ud[slot::EXIT_T] = t;
+        ctrl.fill(0.0);
+        applied_out.fill(0.0);
+        return Call::Done;
+    }
+    let loop_ = loops[k].get_or_insert_with(|| reg.slots[k].closed_loop.clone());
+    let sl = lay.state_len;
+    let s_len = loop_.controller().state_len();
+    // The state before this call: the saved previous one on a repeat at the same t.
+    let from = if repeat { lay.previous } else { lay.state };
+    if !repeat {
+        ud.copy_within(lay.state..lay.state + sl, lay.previous);
+    }
+    if loop_
+        .controller_mut()
+        .set_state(&ud[from..from + s_len])
+        .is_err()
+    {
+        ud[slot::STATUS] = status::ERROR;
+        ud[slot::EXIT_T] = t;
+        return Call::Done;
+    }
+    q.copy_from_slice(std::slice::from_raw_parts(dv.qpos, n));
+    qd.copy_from_slice(std::slice::from_raw_parts(dv.qvel, n));
+    match loop_.step(t, q, qd, tau, applied) {
+        Ok(()) => {
+            ctrl.copy_from_slice(tau);
+            applied_out.copy_from_slice(applied);
+            let c = loop_.controller();
+            c.state_into(&mut ud[lay.state..lay.state + s_len]);
+            let g = c.signal_blocks().len() * n;
+            c.signals_into(&mut ud[lay.signals..lay.signals + g]);
+            ud[lay.tau..lay.tau + n].copy_from_slice(tau);
+            if !repeat {
+                let slot_cfg = &reg.slots[k];
+                let (q_ref, _, _) = loop_.reference();
+                for i in 0..n {
+                    e[i] = q[i] - q_ref[i];
+                    psi[i] = slot_cfg.psi[i].eval(t);
+                }
+                online::record(
+                    &mut ud[lay.metrics..lay.total],
+                    &reg.settings,
+                    t,
+                    e,
+                    psi,
+                    &slot_cfg.band,
+                    tau,
+                );
+                ud[slot::CALLS] = calls + 1.0;
+            }
+            ud[slot::T_LAST] = t;
+        }
+        Err(Error::EnvelopeExit {
+            joint,
+            t: te,
+            e,
+            psi,
+            v,
+            ..
+        }) => {
+            ud[slot::STATUS] = status::ENVELOPE_EXIT;
+            ud[slot::EXIT_T] = te;
+            ud[slot::EXIT_JOINT] = joint as f64;
+            ud[slot::EXIT_E] = e;
+            ud[slot::EXIT_PSI] = psi;
+            ud[slot::EXIT_V] = v;
+            ctrl.fill(0.0);
+            applied_out.fill(0.0);
+        }
+        Err(_) => {
+            ud[slot::STATUS] = status::ERROR;
+            ud[slot::EXIT_T] = t;
+            ctrl.fill(0.0);
+            applied_out.fill(0.0);
+        }
+    }
+    Call::Done
+}
+
+/// The initial userdata row of a simulation running slot `k`.
+pub fn initial_userdata(reg: &Registry, k: usize) -> Result<Vec<f64>, String> {
+    let lay = reg.layout;
+    let slot_cfg = reg
+        .slots
+        .get(k)
+        .ok_or_else(|| format!("slot {k} out of range (0..{})", reg.slots.len()))?;
+    let mut row = vec![0.0; lay.total];
+    row[slot::MAGIC] = MAGIC;
+    row[slot::SLOT] = k as f64;
+    let mut c = slot_cfg.closed_loop.controller().clone();
+    c.reset();
+    let s = c.state();
+    row[lay.state..lay.state + s.len()].copy_from_slice(&s);
+    row[lay.previous..lay.previous + s.len()].copy_from_slice(&s);
+    Ok(row)
+}

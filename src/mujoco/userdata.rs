@@ -1,0 +1,118 @@
+//! The layout of one simulation's `mjData.userdata` (f64 slots):
+//!
+//! ```text
+//! header   [MAGIC, slot, status, exit_t, exit_joint, exit_e, exit_psi, exit_v, t_last, calls, step_error]
+//! state    the controller's flat state after the latest call   (S = 2 + 6n)
+//! previous the controller's flat state before the latest call  (S)
+//! signals  the latest controller signals                        (10n)
+//! tau      the latest torque                                     (n)
+//! metrics  online accumulators (see `online`)
+//! ```
+//!
+//! Sizes are those of the larger controller (PP-ITSMC), so ITSMC and
+//! PP-ITSMC simulations share one model layout in a batch.
+
+use super::online;
+
+/// Marks a userdata block initialised for the in-step controller.
+pub const MAGIC: f64 = 7_031_993.25;
+
+/// Header slots.
+pub mod slot {
+    /// The magic number.
+    pub const MAGIC: usize = 0;
+    /// Which configured closed loop this simulation runs.
+    pub const SLOT: usize = 1;
+    /// 0 running, 1 envelope exit, 2 other controller error, 3 time went backwards.
+    pub const STATUS: usize = 2;
+    /// Exit time.
+    pub const EXIT_T: usize = 3;
+    /// Exit joint (1-based).
+    pub const EXIT_JOINT: usize = 4;
+    /// Error at exit.
+    pub const EXIT_E: usize = 5;
+    /// psi at exit.
+    pub const EXIT_PSI: usize = 6;
+    /// e/psi at exit.
+    pub const EXIT_V: usize = 7;
+    /// Time of the latest control call.
+    pub const T_LAST: usize = 8;
+    /// Number of distinct control steps taken.
+    pub const CALLS: usize = 9;
+    /// Reserved.
+    pub const RESERVED: usize = 10;
+    /// Header length.
+    pub const HEADER: usize = 11;
+}
+
+/// Status codes in [`slot::STATUS`].
+pub mod status {
+    /// Running (or completed).
+    pub const RUNNING: f64 = 0.0;
+    /// An error reached the edge of psi.
+    pub const ENVELOPE_EXIT: f64 = 1.0;
+    /// Another controller error (non-finite input, unreachable reference...).
+    pub const ERROR: f64 = 2.0;
+    /// Time went backwards without a re-initialised userdata.
+    pub const TIME_BACKWARDS: f64 = 3.0;
+}
+
+/// Offsets of each block for an arm of `n` joints.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Layout {
+    /// Joints.
+    pub n: usize,
+    /// Controller state length (the larger controller's).
+    pub state_len: usize,
+    /// Signals length.
+    pub signals_len: usize,
+    /// Start of the current state.
+    pub state: usize,
+    /// Start of the previous state.
+    pub previous: usize,
+    /// Start of the signals.
+    pub signals: usize,
+    /// Start of the torque.
+    pub tau: usize,
+    /// Start of the online metrics.
+    pub metrics: usize,
+    /// Total length: the model's `nuserdata` must be at least this.
+    pub total: usize,
+}
+
+impl Layout {
+    /// The layout for `n` joints.
+    pub fn new(n: usize) -> Self {
+        let state_len = 2 + 6 * n;
+        let signals_len = 10 * n;
+        let state = slot::HEADER;
+        let previous = state + state_len;
+        let signals = previous + state_len;
+        let tau = signals + signals_len;
+        let metrics = tau + n;
+        let total = metrics + online::len(n);
+        Layout {
+            n,
+            state_len,
+            signals_len,
+            state,
+            previous,
+            signals,
+            tau,
+            metrics,
+            total,
+        }
+    }
+
+    /// Named blocks (name, offset, length), for decoding from Python.
+    pub fn blocks(&self) -> Vec<(&'static str, usize, usize)> {
+        vec![
+            ("header", 0, slot::HEADER),
+            ("state", self.state, self.state_len),
+            ("previous", self.previous, self.state_len),
+            ("signals", self.signals, self.signals_len),
+            ("tau", self.tau, self.n),
+            ("metrics", self.metrics, online::len(self.n)),
+        ]
+    }
+}

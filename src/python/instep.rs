@@ -1,0 +1,262 @@
+//! Bindings of the in-step controller ([`crate::mujoco`]): install the
+//! configured closed loops, the callback's address for
+//! `mujoco.set_mjcb_control`, userdata rows, and finished online metrics.
+//! `prescribed.instep` (Python) wraps these in a scoped context manager.
+
+use numpy::{PyArray2, PyReadonlyArray2};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+
+use super::arrays::{rows_to_py, vec_to_py};
+use super::closed_loop::PyClosedLoop;
+use super::controller::PyPpItsmc;
+use super::errors::{input_error, ConfigError};
+use crate::control::Controller;
+use crate::mujoco::callback::{self, Registry, Slot};
+use crate::mujoco::layout;
+use crate::mujoco::online::{self, MetricSettings};
+use crate::mujoco::userdata::{slot, Layout, MAGIC};
+
+/// `mjVERSION_HEADER` of the headers the extension was built against.
+#[pyfunction]
+pub fn instep_header_version() -> i32 {
+    layout::header_version()
+}
+
+/// Checks a running MuJoCo version against the headers; raises ConfigError.
+#[pyfunction]
+pub fn instep_check_version(running: i32) -> PyResult<()> {
+    layout::check_version(running).map_err(ConfigError::new_err)
+}
+
+/// Address of the C callback, for a ctypes function pointer.
+#[pyfunction]
+pub fn instep_callback_address() -> usize {
+    callback::control_callback as *const () as usize
+}
+
+/// The userdata layout for `n` joints: dict with total, magic and blocks.
+#[pyfunction]
+pub fn instep_layout(py: Python<'_>, n: usize) -> PyResult<Bound<'_, PyDict>> {
+    let lay = Layout::new(n);
+    let d = PyDict::new(py);
+    d.set_item("total", lay.total)?;
+    d.set_item("magic", MAGIC)?;
+    let blocks = PyDict::new(py);
+    for (name, off, len) in lay.blocks() {
+        blocks.set_item(name, (off, len))?;
+    }
+    d.set_item("blocks", blocks)?;
+    let header = PyDict::new(py);
+    for (name, k) in [
+        ("magic", slot::MAGIC),
+        ("slot", slot::SLOT),
+        ("status", slot::STATUS),
+        ("exit_t", slot::EXIT_T),
+        ("exit_joint", slot::EXIT_JOINT),
+        ("exit_e", slot::EXIT_E),
+        ("exit_psi", slot::EXIT_PSI),
+        ("exit_v", slot::EXIT_V),
+        ("t_last", slot::T_LAST),
+        ("calls", slot::CALLS),
+    ] {
+        header.set_item(name, k)?;
+    }
+    d.set_item("header", header)?;
+    Ok(d)
+}
+
+/// Installs `loops` (one slot each). `envelopes` gives, per slot or once for
+/// all, the PP-ITSMC whose psi and band the metrics use. Raises if one is
+/// installed already.
+#[pyfunction]
+#[pyo3(signature = (loops, envelopes, transient))]
+pub fn instep_install(
+    loops: &Bound<'_, PyList>,
+    envelopes: &Bound<'_, PyList>,
+    transient: f64,
+) -> PyResult<u64> {
+    if !(transient.is_finite() && transient >= 0.0) {
+        return Err(input_error(format!(
+            "transient must be finite and >= 0, got {transient}"
+        )));
+    }
+    if envelopes.len() != 1 && envelopes.len() != loops.len() {
+        return Err(input_error(format!(
+            "envelopes must have 1 or {} entries, got {}",
+            loops.len(),
+            envelopes.len()
+        )));
+    }
+    let mut slots = Vec::with_capacity(loops.len());
+    let mut n = None;
+    let mut deltas = None;
+    for (k, item) in loops.iter().enumerate() {
+        let cl = item
+            .cast::<PyClosedLoop>()
+            .map_err(|_| input_error(format!("loops[{k}] is not a prescribed.ClosedLoop")))?;
+        let cl = cl.borrow().inner.clone();
+        let env_obj = envelopes.get_item(if envelopes.len() == 1 { 0 } else { k })?;
+        let env = env_obj
+            .cast::<PyPpItsmc>()
+            .map_err(|_| input_error(format!("envelopes[{k}] is not a prescribed.PpItsmc")))?;
+        let env = env.borrow();
+        let dof = cl.dof();
+        if *n.get_or_insert(dof) != dof || env.inner.dof() != dof {
+            return Err(input_error(
+                "every loop and envelope must have the same number of joints".into(),
+            ));
+        }
+        let tr = env.inner.transform();
+        let d = (tr.delta_l(), tr.delta_u());
+        if *deltas.get_or_insert(d) != d {
+            return Err(input_error(
+                "every envelope must share delta_l and delta_u".into(),
+            ));
+        }
+        let psi: Vec<_> = (0..dof).map(|i| *env.inner.performance(i)).collect();
+        let band = psi.iter().map(|p| p.psi_inf()).collect();
+        slots.push(Slot {
+            closed_loop: cl,
+            psi,
+            band,
+        });
+    }
+    let n = n.ok_or_else(|| input_error("no loops given".into()))?;
+    let (delta_l, delta_u) = deltas.unwrap_or((1.0, 1.0));
+    let registry = Registry {
+        n,
+        layout: Layout::new(n),
+        slots,
+        settings: MetricSettings {
+            transient,
+            delta_l,
+            delta_u,
+        },
+    };
+    callback::install(registry).map_err(ConfigError::new_err)
+}
+
+/// Withdraws the configuration; False if none was installed.
+#[pyfunction]
+pub fn instep_uninstall() -> bool {
+    callback::uninstall()
+}
+
+/// Whether a configuration is installed.
+#[pyfunction]
+pub fn instep_installed() -> bool {
+    callback::installed().is_some()
+}
+
+/// Callback calls refused since the last install (foreign models, bad userdata, RK4).
+#[pyfunction]
+pub fn instep_refused_calls() -> u64 {
+    callback::refused_calls()
+}
+
+/// Callback calls on uninitialised userdata since the last install.
+#[pyfunction]
+pub fn instep_uninitialised_calls() -> u64 {
+    callback::uninitialised_calls()
+}
+
+/// Initial userdata rows, (len(slots), total), for simulations running these slots.
+#[pyfunction]
+pub fn instep_initial_userdata<'py>(
+    py: Python<'py>,
+    slots: Vec<usize>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let reg = callback::installed()
+        .ok_or_else(|| ConfigError::new_err("the in-step controller is not installed"))?;
+    let total = reg.layout.total;
+    let mut data = Vec::with_capacity(slots.len() * total);
+    for &k in &slots {
+        data.extend(callback::initial_userdata(&reg, k).map_err(input_error)?);
+    }
+    rows_to_py(py, data, slots.len(), total)
+}
+
+/// Finished online metrics of userdata rows (nsim, >= total) of `n` joints:
+/// dict of (nsim, n) arrays plus `samples` (nsim,).
+#[pyfunction]
+pub fn instep_metrics<'py>(
+    py: Python<'py>,
+    userdata: PyReadonlyArray2<'py, f64>,
+    n: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    let lay = Layout::new(n);
+    let a = userdata.as_array();
+    if a.ncols() < lay.total {
+        return Err(input_error(format!(
+            "userdata rows have {} columns, the layout needs {}",
+            a.ncols(),
+            lay.total
+        )));
+    }
+    let nsim = a.nrows();
+    let names = [
+        "rmse",
+        "rmse_ss",
+        "max_abs_error",
+        "max_abs_error_ss",
+        "iae",
+        "settling_time",
+        "envelope_margin",
+        "chattering_ss",
+        "control_energy",
+        "peak_torque",
+    ];
+    let mut cols: Vec<Vec<f64>> = vec![Vec::with_capacity(nsim * n); names.len()];
+    let mut samples = Vec::with_capacity(nsim);
+    let mut acc = vec![0.0; online::len(n)];
+    for row in a.rows() {
+        for (j, x) in acc.iter_mut().enumerate() {
+            *x = row[lay.metrics + j];
+        }
+        let f = online::finish(&acc, n);
+        samples.push(f.samples as f64);
+        for (c, v) in cols.iter_mut().zip([
+            &f.rmse,
+            &f.rmse_ss,
+            &f.max_abs_error,
+            &f.max_abs_error_ss,
+            &f.iae,
+            &f.settling_time,
+            &f.envelope_margin,
+            &f.chattering_ss,
+            &f.control_energy,
+            &f.peak_torque,
+        ]) {
+            c.extend_from_slice(v);
+        }
+    }
+    let d = PyDict::new(py);
+    for (name, c) in names.iter().zip(cols) {
+        d.set_item(*name, rows_to_py(py, c, nsim, n)?)?;
+    }
+    d.set_item("samples", vec_to_py(py, &samples))?;
+    Ok(d)
+}
+
+/// The signal names of a loop kind's userdata signal block (PP-ITSMC order).
+#[pyfunction]
+pub fn instep_signal_names(cl: PyRef<'_, PyClosedLoop>) -> Vec<String> {
+    cl.inner.controller().signal_names()
+}
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(instep_header_version, m)?)?;
+    m.add_function(wrap_pyfunction!(instep_check_version, m)?)?;
+    m.add_function(wrap_pyfunction!(instep_callback_address, m)?)?;
+    m.add_function(wrap_pyfunction!(instep_layout, m)?)?;
+    m.add_function(wrap_pyfunction!(instep_install, m)?)?;
+    m.add_function(wrap_pyfunction!(instep_uninstall, m)?)?;
+    m.add_function(wrap_pyfunction!(instep_installed, m)?)?;
+    m.add_function(wrap_pyfunction!(instep_refused_calls, m)?)?;
+    m.add_function(wrap_pyfunction!(instep_uninitialised_calls, m)?)?;
+    m.add_function(wrap_pyfunction!(instep_initial_userdata, m)?)?;
+    m.add_function(wrap_pyfunction!(instep_metrics, m)?)?;
+    m.add_function(wrap_pyfunction!(instep_signal_names, m)?)?;
+    Ok(())
+}
