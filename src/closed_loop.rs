@@ -1,24 +1,113 @@
 //! One control step of a closed loop, independent of the simulator: the
-//! reference at t, the controller's torque, and the plant effects' applied
-//! force. The Python-driven loop and the in-step MuJoCo path both call
+//! measurement the controller sees (noise, delay), the reference at t, the
+//! controller's torque (held over the control period, saturated at an
+//! explicit torque limit), and the plant effects' applied force. The
+//! Python-driven loop and the in-step MuJoCo path both call
 //! [`ClosedLoop::step`], so they compute the same numbers.
 
 use std::sync::Arc;
 
+use serde::{Deserialize, Serialize};
+
 use crate::control::{AnyController, Controller};
-use crate::error::{Error, Result};
+use crate::error::{check_vector, rule, Error, Result};
 use crate::plant::PlantEffects;
 use crate::trajectory::JointTrajectory;
 
-/// A controller, its reference and the plant effects, for one simulation.
+/// How the controller meets the plant: sensing and actuation effects.
+/// The default is the paper's ideal loop (exact, immediate, unlimited).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct LoopConfig {
+    /// Standard deviation of Gaussian noise added to each measured q, rad.
+    pub noise_q: f64,
+    /// Standard deviation of Gaussian noise added to each measured q', rad/s.
+    pub noise_qd: f64,
+    /// The controller sees the measurement of this many steps ago.
+    pub delay_steps: usize,
+    /// |tau_i| is limited to this (N m); `None`: no limit.
+    pub torque_limit: Option<f64>,
+    /// The controller runs every this many simulation steps; the torque is
+    /// held in between (zero-order hold).
+    pub control_period: usize,
+    /// Seed of the measurement noise (noise of step k is a function of
+    /// (seed, k, joint) only, so a simulation is reproducible from its seed).
+    pub seed: u64,
+}
+
+impl Default for LoopConfig {
+    fn default() -> Self {
+        LoopConfig {
+            noise_q: 0.0,
+            noise_qd: 0.0,
+            delay_steps: 0,
+            torque_limit: None,
+            control_period: 1,
+            seed: 0,
+        }
+    }
+}
+
+impl LoopConfig {
+    /// Checks every field.
+    pub fn validate(&self) -> Result<()> {
+        rule::non_negative("noise_q", self.noise_q)?;
+        rule::non_negative("noise_qd", self.noise_qd)?;
+        if let Some(l) = self.torque_limit {
+            rule::positive("torque_limit", l)?;
+        }
+        if self.control_period == 0 {
+            return Err(Error::invalid("control_period", 0, "must be >= 1"));
+        }
+        if self.delay_steps > 10_000 {
+            return Err(Error::invalid(
+                "delay_steps",
+                self.delay_steps,
+                "must be <= 10000",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// SplitMix64 finaliser.
+fn mix(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// A standard normal sample that depends on (seed, step, channel) only (Box-Muller).
+pub fn gaussian(seed: u64, step: u64, channel: u64) -> f64 {
+    let a = mix(seed ^ mix(step.wrapping_mul(0x1000_0000_01B3) ^ mix(channel)));
+    let b = mix(a);
+    let u1 = ((a >> 11) as f64 + 0.5) / (1u64 << 53) as f64;
+    let u2 = (b >> 11) as f64 / (1u64 << 53) as f64;
+    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+}
+
+/// A controller, its reference, the plant effects and the loop's sensing
+/// and actuation, for one simulation.
 #[derive(Clone)]
 pub struct ClosedLoop {
     controller: AnyController,
     reference: Arc<dyn JointTrajectory>,
     effects: PlantEffects,
+    config: LoopConfig,
+    // Loop state (see `state_into`).
+    step_index: u64,
+    history: Vec<f64>,
+    held_tau: Vec<f64>,
+    // Scratch.
     q_ref: Vec<f64>,
     qd_ref: Vec<f64>,
     qdd_ref: Vec<f64>,
+    q_meas: Vec<f64>,
+    qd_meas: Vec<f64>,
+    q_del: Vec<f64>,
+    qd_del: Vec<f64>,
+    tau_new: Vec<f64>,
 }
 
 impl std::fmt::Debug for ClosedLoop {
@@ -26,17 +115,30 @@ impl std::fmt::Debug for ClosedLoop {
         f.debug_struct("ClosedLoop")
             .field("controller", &self.controller.kind())
             .field("dof", &self.controller.dof())
+            .field("config", &self.config)
             .finish()
     }
 }
 
 impl ClosedLoop {
-    /// Checks that the three parts agree on the number of joints.
+    /// The paper's ideal loop.
     pub fn new(
         controller: AnyController,
         reference: Arc<dyn JointTrajectory>,
         effects: PlantEffects,
     ) -> Result<Self> {
+        Self::with_config(controller, reference, effects, LoopConfig::default())
+    }
+
+    /// A loop with sensing/actuation effects; checks that the parts agree on
+    /// the number of joints.
+    pub fn with_config(
+        controller: AnyController,
+        reference: Arc<dyn JointTrajectory>,
+        effects: PlantEffects,
+        config: LoopConfig,
+    ) -> Result<Self> {
+        config.validate()?;
         let n = controller.dof();
         for (name, m) in [
             ("reference", reference.dof()),
@@ -54,9 +156,18 @@ impl ClosedLoop {
             controller,
             reference,
             effects,
+            history: vec![0.0; config.delay_steps * 2 * n],
+            config,
+            step_index: 0,
+            held_tau: vec![0.0; n],
             q_ref: vec![0.0; n],
             qd_ref: vec![0.0; n],
             qdd_ref: vec![0.0; n],
+            q_meas: vec![0.0; n],
+            qd_meas: vec![0.0; n],
+            q_del: vec![0.0; n],
+            qd_del: vec![0.0; n],
+            tau_new: vec![0.0; n],
         })
     }
 
@@ -70,24 +181,84 @@ impl ClosedLoop {
         &self.controller
     }
 
-    /// The controller, mutably (to reset it or restore a state).
-    pub fn controller_mut(&mut self) -> &mut AnyController {
-        &mut self.controller
-    }
-
     /// The plant effects.
     pub fn effects(&self) -> &PlantEffects {
         &self.effects
     }
 
-    /// The reference of the latest step: (q_d, q_d', q_d'').
+    /// The sensing and actuation configuration.
+    pub fn config(&self) -> &LoopConfig {
+        &self.config
+    }
+
+    /// The reference at the latest step's time: (q_d, q_d', q_d'').
     pub fn reference(&self) -> (&[f64], &[f64], &[f64]) {
         (&self.q_ref, &self.qd_ref, &self.qdd_ref)
     }
 
-    /// One step at time `t` from the measured (q, q'): the controller's torque
-    /// into `tau`, the plant effects' applied force `-(f_r + tau_d)` into
-    /// `applied`. On error neither output is written.
+    /// Back to the initial state (controller reset, no history).
+    pub fn reset(&mut self) {
+        self.controller.reset();
+        self.step_index = 0;
+        self.history.iter_mut().for_each(|x| *x = 0.0);
+        self.held_tau.iter_mut().for_each(|x| *x = 0.0);
+    }
+
+    /// Length of the flat loop state: the controller's, then
+    /// `[step_index, history (delay_steps * 2n), held_tau (n)]`.
+    pub fn state_len(&self) -> usize {
+        self.controller.state_len() + 1 + self.history.len() + self.dof()
+    }
+
+    /// Writes the loop state (see [`Self::state_len`]).
+    pub fn state_into(&self, out: &mut [f64]) {
+        let c = self.controller.state_len();
+        self.controller.state_into(&mut out[..c]);
+        out[c] = self.step_index as f64;
+        let h = self.history.len();
+        out[c + 1..c + 1 + h].copy_from_slice(&self.history);
+        out[c + 1 + h..c + 1 + h + self.dof()].copy_from_slice(&self.held_tau);
+    }
+
+    /// Restores a state written by [`Self::state_into`].
+    pub fn set_state(&mut self, state: &[f64]) -> Result<()> {
+        if state.len() != self.state_len() {
+            return Err(Error::StateLength {
+                expected: self.state_len(),
+                got: state.len(),
+            });
+        }
+        let c = self.controller.state_len();
+        let k = state[c];
+        if !(k >= 0.0 && k.fract() == 0.0 && k < 9.0e15) {
+            return Err(Error::invalid(
+                "state step_index",
+                k,
+                "must be a whole number >= 0",
+            ));
+        }
+        let h = self.history.len();
+        check_vector("state", &state[c + 1..], h + self.dof())?;
+        self.controller.set_state(&state[..c])?;
+        self.step_index = k as u64;
+        self.history.copy_from_slice(&state[c + 1..c + 1 + h]);
+        self.held_tau.copy_from_slice(&state[c + 1 + h..]);
+        Ok(())
+    }
+
+    /// The loop state as a new vector.
+    pub fn state(&self) -> Vec<f64> {
+        let mut s = vec![0.0; self.state_len()];
+        self.state_into(&mut s);
+        s
+    }
+
+    /// One simulation step at time `t` from the true (q, q'): the torque
+    /// into `tau`, the plant effects' applied force `-(f_r + tau_d)` (of the
+    /// true state) into `applied`. The controller runs at steps that are
+    /// multiples of the control period, on the measurement (noise, delay);
+    /// the torque is held in between and limited to the torque limit. On
+    /// error neither output is written and the state is unchanged.
     pub fn step(
         &mut self,
         t: f64,
@@ -97,18 +268,90 @@ impl ClosedLoop {
         applied: &mut [f64],
     ) -> Result<()> {
         let n = self.dof();
-        if applied.len() != n {
-            return Err(Error::WrongLength {
-                name: "applied".into(),
-                expected: n,
-                got: applied.len(),
-            });
+        for (name, len) in [("tau", tau.len()), ("applied", applied.len())] {
+            if len != n {
+                return Err(Error::WrongLength {
+                    name: name.into(),
+                    expected: n,
+                    got: len,
+                });
+            }
         }
+        check_vector("q", q, n)?;
+        check_vector("qd", qd, n)?;
         self.reference
             .eval_into(t, &mut self.q_ref, &mut self.qd_ref, &mut self.qdd_ref)?;
-        self.controller
-            .torque_into(t, q, qd, &self.q_ref, &self.qd_ref, &self.qdd_ref, tau)?;
+        let k = self.step_index;
+        let cfg = &self.config;
+        for i in 0..n {
+            let (a, b) = (2 * i as u64, 2 * i as u64 + 1);
+            self.q_meas[i] = q[i]
+                + if cfg.noise_q > 0.0 {
+                    cfg.noise_q * gaussian(cfg.seed, k, a)
+                } else {
+                    0.0
+                };
+            self.qd_meas[i] = qd[i]
+                + if cfg.noise_qd > 0.0 {
+                    cfg.noise_qd * gaussian(cfg.seed, k, b)
+                } else {
+                    0.0
+                };
+        }
+        // Delay: a ring of the last d measurements, slot k % d holding step
+        // k - d; before d steps have passed the first measurement is used.
+        let d = cfg.delay_steps;
+        let slot = if d > 0 {
+            (k % d as u64) as usize * 2 * n
+        } else {
+            0
+        };
+        if d > 0 {
+            let src = if k >= d as u64 {
+                Some(slot)
+            } else if k > 0 {
+                Some(0)
+            } else {
+                None
+            };
+            if let Some(at) = src {
+                self.q_del.copy_from_slice(&self.history[at..at + n]);
+                self.qd_del
+                    .copy_from_slice(&self.history[at + n..at + 2 * n]);
+            } else {
+                self.q_del.copy_from_slice(&self.q_meas);
+                self.qd_del.copy_from_slice(&self.qd_meas);
+            }
+        }
+        let (q_ctrl, qd_ctrl) = if d > 0 {
+            (&self.q_del, &self.qd_del)
+        } else {
+            (&self.q_meas, &self.qd_meas)
+        };
+        if k % cfg.control_period as u64 == 0 {
+            self.controller.torque_into(
+                t,
+                q_ctrl,
+                qd_ctrl,
+                &self.q_ref,
+                &self.qd_ref,
+                &self.qdd_ref,
+                &mut self.tau_new,
+            )?;
+            if let Some(lim) = cfg.torque_limit {
+                for x in self.tau_new.iter_mut() {
+                    *x = x.clamp(-lim, lim);
+                }
+            }
+            self.held_tau.copy_from_slice(&self.tau_new);
+        }
+        if d > 0 {
+            self.history[slot..slot + n].copy_from_slice(&self.q_meas);
+            self.history[slot + n..slot + 2 * n].copy_from_slice(&self.qd_meas);
+        }
+        tau.copy_from_slice(&self.held_tau);
         self.effects.applied_into(t, q, qd, applied);
+        self.step_index = k + 1;
         Ok(())
     }
 }

@@ -92,11 +92,12 @@ def run_batch(
     model_list = [models] * nsim if isinstance(models, mujoco.MjModel) else list(models)
     if len(model_list) != nsim:
         raise ValueError(f"got {len(model_list)} models for {nsim} simulations")
+    max_delay = max(int(lp.delay_steps) for lp in loops)
     for m in {id(m): m for m in model_list}.values():
-        check_model(m, n)
+        check_model(m, n, max_delay)
     q0 = np.broadcast_to(np.asarray(q0, dtype=float), (nsim, n))
     qd0 = np.broadcast_to(np.asarray(qd0, dtype=float), (nsim, n))
-    lay = layout(n)
+    lay = layout(n, max_delay)
     hdr = lay["header"]
     total = int(lay["total"])
 
@@ -163,7 +164,8 @@ def run_batch(
         final_ud = np.array(ud)
     from ._core import instep_metrics
 
-    mets = instep_metrics(np.ascontiguousarray(final_ud[:, :total]), n)
+    m0 = int(lay["blocks"]["metrics"][0])
+    mets = instep_metrics(np.ascontiguousarray(final_ud[:, m0:total]), n)
     names = []
     t_end = np.full(nsim, np.nan)
     exit_joint = np.zeros(nsim, dtype=np.int64)
@@ -203,7 +205,7 @@ def run_episode_fast(
     ``nuserdata >= userdata_size(n)``."""
     res = run_batch(plant.model, [loop], [0], q0, qd0, steps, envelope, transient, chunk=steps, nthread=1, record=True)
     n = loop.dof
-    sig_off, _ = layout(n)["blocks"]["signals"]
+    sig_off, _ = layout(n, int(loop.delay_steps))["blocks"]["signals"]
     names = loop.signal_names
     cols = log_columns(n, names)
     idx = {c: k for k, c in enumerate(cols)}

@@ -38,19 +38,20 @@ class InStepError(ConfigError):
     """The in-step controller cannot be installed or met a model it was not built for."""
 
 
-def layout(n: int) -> dict:
-    """The userdata layout for ``n`` joints (total size, header slots, blocks)."""
-    return _core.instep_layout(n)
+def layout(n: int, max_delay: int = 0) -> dict:
+    """The userdata layout for ``n`` joints and measurement delays up to
+    ``max_delay`` steps (total size, header slots, blocks)."""
+    return _core.instep_layout(n, max_delay)
 
 
-def userdata_size(n: int) -> int:
+def userdata_size(n: int, max_delay: int = 0) -> int:
     """``nuserdata`` a model of ``n`` joints needs for the in-step controller."""
-    return int(layout(n)["total"])
+    return int(layout(n, max_delay)["total"])
 
 
-def check_model(m: mujoco.MjModel, n: int) -> None:
+def check_model(m: mujoco.MjModel, n: int, max_delay: int = 0) -> None:
     """Raise :class:`InStepError` unless ``m`` fits the in-step controller."""
-    need = userdata_size(n)
+    need = userdata_size(n, max_delay)
     if not (m.nq == m.nv == m.nu == n):
         raise InStepError(f"model has nq={m.nq}, nv={m.nv}, nu={m.nu}; the controller has {n} joints")
     if m.nuserdata < need:

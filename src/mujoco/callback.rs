@@ -249,17 +249,13 @@ unsafe fn step_one(cache: &mut Cache, m: *const u8, d: *mut u8) -> Call {
     }
     let loop_ = loops[k].get_or_insert_with(|| reg.slots[k].closed_loop.clone());
     let sl = lay.state_len;
-    let s_len = loop_.controller().state_len();
+    let s_len = loop_.state_len();
     // The state before this call: the saved previous one on a repeat at the same t.
     let from = if repeat { lay.previous } else { lay.state };
     if !repeat {
         ud.copy_within(lay.state..lay.state + sl, lay.previous);
     }
-    if loop_
-        .controller_mut()
-        .set_state(&ud[from..from + s_len])
-        .is_err()
-    {
+    if s_len > sl || loop_.set_state(&ud[from..from + s_len]).is_err() {
         ud[slot::STATUS] = status::ERROR;
         ud[slot::EXIT_T] = t;
         return Call::Done;
@@ -270,8 +266,8 @@ unsafe fn step_one(cache: &mut Cache, m: *const u8, d: *mut u8) -> Call {
         Ok(()) => {
             ctrl.copy_from_slice(tau);
             applied_out.copy_from_slice(applied);
+            loop_.state_into(&mut ud[lay.state..lay.state + s_len]);
             let c = loop_.controller();
-            c.state_into(&mut ud[lay.state..lay.state + s_len]);
             let g = c.signal_blocks().len() * n;
             c.signals_into(&mut ud[lay.signals..lay.signals + g]);
             ud[lay.tau..lay.tau + n].copy_from_slice(tau);
@@ -332,9 +328,16 @@ pub fn initial_userdata(reg: &Registry, k: usize) -> Result<Vec<f64>, String> {
     let mut row = vec![0.0; lay.total];
     row[slot::MAGIC] = MAGIC;
     row[slot::SLOT] = k as f64;
-    let mut c = slot_cfg.closed_loop.controller().clone();
+    let mut c = slot_cfg.closed_loop.clone();
     c.reset();
     let s = c.state();
+    if s.len() > lay.state_len {
+        return Err(format!(
+            "slot {k}: loop state of {} values does not fit the layout's {}",
+            s.len(),
+            lay.state_len
+        ));
+    }
     row[lay.state..lay.state + s.len()].copy_from_slice(&s);
     row[lay.previous..lay.previous + s.len()].copy_from_slice(&s);
     Ok(row)

@@ -2,15 +2,17 @@
 //!
 //! ```text
 //! header   [MAGIC, slot, status, exit_t, exit_joint, exit_e, exit_psi, exit_v, t_last, calls, step_error]
-//! state    the controller's flat state after the latest call   (S = 2 + 6n)
-//! previous the controller's flat state before the latest call  (S)
+//! state    the closed loop's flat state after the latest call   (S)
+//! previous the closed loop's flat state before the latest call  (S)
 //! signals  the latest controller signals                        (10n)
 //! tau      the latest torque                                     (n)
 //! metrics  online accumulators (see `online`)
 //! ```
 //!
-//! Sizes are those of the larger controller (PP-ITSMC), so ITSMC and
-//! PP-ITSMC simulations share one model layout in a batch.
+//! S = (2 + 6n) + 1 + 2n max_delay + n: the larger controller's state
+//! (PP-ITSMC), the step index, the delay ring and the held torque
+//! ([`crate::closed_loop::ClosedLoop::state_len`]), so ITSMC and PP-ITSMC
+//! simulations share one model layout in a batch.
 
 use super::online;
 
@@ -81,9 +83,9 @@ pub struct Layout {
 }
 
 impl Layout {
-    /// The layout for `n` joints.
-    pub fn new(n: usize) -> Self {
-        let state_len = 2 + 6 * n;
+    /// The layout for `n` joints and measurement delays up to `max_delay` steps.
+    pub fn new(n: usize, max_delay: usize) -> Self {
+        let state_len = (2 + 6 * n) + 1 + 2 * n * max_delay + n;
         let signals_len = 10 * n;
         let state = slot::HEADER;
         let previous = state + state_len;

@@ -6,7 +6,7 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use super::arrays::{read_into, read_vec, vec_to_py, with_out};
+use super::arrays::{number, overlap, read_into, read_vec, vec_to_py, with_out};
 use super::controller::{signals_dict, PyItsmc, PyPpItsmc};
 use super::effects::PyPlantEffects;
 use super::errors::{input_error, BuildErr, IntoPy};
@@ -41,15 +41,24 @@ pub(crate) fn any_controller(obj: &Bound<'_, PyAny>) -> PyResult<AnyController> 
 #[pymethods]
 impl PyClosedLoop {
     #[new]
+    #[pyo3(signature = (controller, reference, effects, **kwargs))]
     fn new(
         py: Python<'_>,
         controller: &Bound<'_, PyAny>,
         reference: PyRef<'_, PyIkTrajectory>,
         effects: PyRef<'_, PyPlantEffects>,
+        kwargs: Option<&Bound<'_, pyo3::types::PyDict>>,
     ) -> PyResult<Self> {
         let c = any_controller(controller)?;
         let n = c.dof();
-        let inner = ClosedLoop::new(c, reference.inner.clone(), effects.inner.clone()).param_err(py)?;
+        let config = super::kwargs::merge(
+            &crate::closed_loop::LoopConfig::default(),
+            kwargs,
+            "ClosedLoop",
+        )?;
+        let inner =
+            ClosedLoop::with_config(c, reference.inner.clone(), effects.inner.clone(), config)
+                .param_err(py)?;
         Ok(PyClosedLoop {
             inner,
             q: vec![0.0; n],
@@ -65,12 +74,18 @@ impl PyClosedLoop {
     fn step(
         &mut self,
         py: Python<'_>,
-        t: f64,
+        t: &Bound<'_, PyAny>,
         q: &Bound<'_, PyAny>,
         qd: &Bound<'_, PyAny>,
         tau_out: &Bound<'_, PyAny>,
         applied_out: &Bound<'_, PyAny>,
     ) -> PyResult<()> {
+        let t = number("t", t)?;
+        if overlap(tau_out, applied_out) {
+            return Err(input_error(
+                "`tau_out` and `applied_out` share memory: they must be two separate arrays".into(),
+            ));
+        }
         read_into("q", q, &mut self.q)?;
         read_into("qd", qd, &mut self.qd)?;
         let n = self.inner.dof();
@@ -87,10 +102,7 @@ impl PyClosedLoop {
     }
 
     /// The reference of the latest step: (q_d, q_d', q_d'').
-    fn reference<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> Triple<'py> {
+    fn reference<'py>(&self, py: Python<'py>) -> Triple<'py> {
         let (a, b, c) = self.inner.reference();
         (vec_to_py(py, a), vec_to_py(py, b), vec_to_py(py, c))
     }
@@ -114,20 +126,32 @@ impl PyClosedLoop {
         vec_to_py(py, &v)
     }
 
-    /// The controller's flat state.
+    /// The loop's flat state: the controller's, then step index, delay
+    /// history and held torque.
     fn state<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        vec_to_py(py, &self.inner.controller().state())
+        vec_to_py(py, &self.inner.state())
     }
 
-    /// Restores a controller state.
+    /// Restores a state returned by `state()`.
     fn set_state(&mut self, py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<()> {
         let v = read_vec("state", state)?;
-        self.inner.controller_mut().set_state(&v).py_err(py)
+        self.inner.set_state(&v).py_err(py)
     }
 
-    /// Back to the controller's initial state.
+    /// Back to the initial state (controller reset, no history).
     fn reset(&mut self) {
-        self.inner.controller_mut().reset();
+        self.inner.reset();
+    }
+
+    /// Measurement delay in steps.
+    #[getter]
+    fn delay_steps(&self) -> usize {
+        self.inner.config().delay_steps
+    }
+
+    /// The sensing/actuation configuration as TOML text.
+    fn config_toml(&self) -> String {
+        toml::to_string(self.inner.config()).expect("serialises")
     }
 
     /// `itsmc` or `pp_itsmc`.

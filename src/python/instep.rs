@@ -37,8 +37,9 @@ pub fn instep_callback_address() -> usize {
 
 /// The userdata layout for `n` joints: dict with total, magic and blocks.
 #[pyfunction]
-pub fn instep_layout(py: Python<'_>, n: usize) -> PyResult<Bound<'_, PyDict>> {
-    let lay = Layout::new(n);
+#[pyo3(signature = (n, max_delay = 0))]
+pub fn instep_layout(py: Python<'_>, n: usize, max_delay: usize) -> PyResult<Bound<'_, PyDict>> {
+    let lay = Layout::new(n, max_delay);
     let d = PyDict::new(py);
     d.set_item("total", lay.total)?;
     d.set_item("magic", MAGIC)?;
@@ -124,9 +125,14 @@ pub fn instep_install(
     }
     let n = n.ok_or_else(|| input_error("no loops given".into()))?;
     let (delta_l, delta_u) = deltas.unwrap_or((1.0, 1.0));
+    let max_delay = slots
+        .iter()
+        .map(|s| s.closed_loop.config().delay_steps)
+        .max()
+        .unwrap_or(0);
     let registry = Registry {
         n,
-        layout: Layout::new(n),
+        layout: Layout::new(n, max_delay),
         slots,
         settings: MetricSettings {
             transient,
@@ -177,21 +183,21 @@ pub fn instep_initial_userdata<'py>(
     rows_to_py(py, data, slots.len(), total)
 }
 
-/// Finished online metrics of userdata rows (nsim, >= total) of `n` joints:
-/// dict of (nsim, n) arrays plus `samples` (nsim,).
+/// Finished online metrics of the metrics blocks of userdata rows
+/// (nsim, >= metrics length) for `n` joints: dict of (nsim, n) arrays plus
+/// `samples` (nsim,).
 #[pyfunction]
 pub fn instep_metrics<'py>(
     py: Python<'py>,
     userdata: PyReadonlyArray2<'py, f64>,
     n: usize,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let lay = Layout::new(n);
+    let len = online::len(n);
     let a = userdata.as_array();
-    if a.ncols() < lay.total {
+    if a.ncols() < len {
         return Err(input_error(format!(
-            "userdata rows have {} columns, the layout needs {}",
-            a.ncols(),
-            lay.total
+            "metrics rows have {} columns, {n} joints need {len}",
+            a.ncols()
         )));
     }
     let nsim = a.nrows();
@@ -212,7 +218,7 @@ pub fn instep_metrics<'py>(
     let mut acc = vec![0.0; online::len(n)];
     for row in a.rows() {
         for (j, x) in acc.iter_mut().enumerate() {
-            *x = row[lay.metrics + j];
+            *x = row[j];
         }
         let f = online::finish(&acc, n);
         samples.push(f.samples as f64);

@@ -7,15 +7,34 @@ use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 
+use super::arrays::repr;
 use super::errors::parameter_error;
-use numpy::{PyArray1, PyArrayMethods, PyUntypedArray};
+use numpy::{PyArray1, PyArrayDescrMethods, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods};
 
 fn to_toml(key: &str, obj: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
     if obj.is_instance_of::<PyBool>() {
         return Ok(toml::Value::Boolean(obj.extract()?));
     }
-    if obj.is_instance_of::<PyInt>() || obj.is_instance_of::<PyFloat>() {
-        return Ok(toml::Value::Float(obj.extract()?));
+    if obj.is_instance_of::<PyInt>() {
+        // Integers stay integers (count-like keys such as delay_steps need
+        // them; float keys accept them too).
+        if let Ok(i) = obj.extract::<i64>() {
+            return Ok(toml::Value::Integer(i));
+        }
+        return obj.extract::<f64>().map(toml::Value::Float).map_err(|_| {
+            parameter_error(format!(
+                "`{key}` = {}: must be a number that fits a float64",
+                repr(obj)
+            ))
+        });
+    }
+    if obj.is_instance_of::<PyFloat>() {
+        return obj.extract::<f64>().map(toml::Value::Float).map_err(|_| {
+            parameter_error(format!(
+                "`{key}` = {}: must be a number that fits a float64",
+                repr(obj)
+            ))
+        });
     }
     if obj.is_instance_of::<PyString>() {
         return Ok(toml::Value::String(obj.extract()?));
@@ -32,12 +51,31 @@ fn to_toml(key: &str, obj: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
         return Ok(toml::Value::Table(t));
     }
     if let Ok(a) = obj.cast::<PyArray1<f64>>() {
-        let v = a.to_vec().map_err(|e| parameter_error(format!("`{key}`: {e}")))?;
-        return Ok(toml::Value::Array(v.into_iter().map(toml::Value::Float).collect()));
+        let v = a
+            .to_vec()
+            .map_err(|e| parameter_error(format!("`{key}`: {e}")))?;
+        return Ok(toml::Value::Array(
+            v.into_iter().map(toml::Value::Float).collect(),
+        ));
     }
-    if obj.is_instance_of::<PyUntypedArray>() {
+    if let Ok(a) = obj.cast::<PyUntypedArray>() {
+        // A parameter is a value, not an output: a 1-D integer array is read
+        // exactly like the list of its numbers; other dtypes are refused.
+        let kind = a.dtype().kind();
+        if a.ndim() == 1 && matches!(kind, b'i' | b'u') {
+            let items: Vec<Bound<'_, PyAny>> = obj.call_method0("tolist")?.extract()?;
+            let mut out = Vec::with_capacity(items.len());
+            for (i, item) in items.iter().enumerate() {
+                out.push(to_toml(&format!("{key}[{i}]"), item)?);
+            }
+            return Ok(toml::Value::Array(out));
+        }
         return Err(parameter_error(format!(
-            "`{key}` must be a float64 array or a list of numbers"
+            "`{key}` = {}: must be a float64 (or integer) 1-D array or a list of numbers, \
+             got dtype {} and shape {:?}",
+            repr(obj),
+            a.dtype(),
+            a.shape()
         )));
     }
     if obj.is_instance_of::<PyList>() || obj.is_instance_of::<PyTuple>() {
@@ -48,13 +86,31 @@ fn to_toml(key: &str, obj: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
         return Ok(toml::Value::Array(items));
     }
     if obj.hasattr("dtype")? {
-        // numpy scalar
-        if let Ok(f) = obj.call_method0("__float__").and_then(|f| f.extract::<f64>()) {
-            return Ok(toml::Value::Float(f));
+        // numpy scalar: bools as bools, integers and floats as floats, the
+        // rest (complex, strings, dates) refused below.
+        let kind = obj
+            .getattr("dtype")
+            .and_then(|d| d.getattr("kind"))
+            .and_then(|k| k.extract::<String>())
+            .unwrap_or_default();
+        if kind == "b" {
+            return Ok(toml::Value::Boolean(
+                obj.call_method0("__bool__")?.extract()?,
+            ));
+        }
+        if matches!(kind.as_str(), "f" | "i" | "u") {
+            if let Ok(f) = obj
+                .call_method0("__float__")
+                .and_then(|f| f.extract::<f64>())
+            {
+                return Ok(toml::Value::Float(f));
+            }
         }
     }
     Err(parameter_error(format!(
-        "`{key}` has unsupported type {}",
+        "`{key}` = {}: unsupported type {} (expected a number, a bool, a string, \
+         a list of numbers or a dict)",
+        repr(obj),
         obj.get_type().name()?
     )))
 }
@@ -66,7 +122,8 @@ pub(crate) fn merge<T: Serialize + DeserializeOwned>(
     kwargs: Option<&Bound<'_, PyDict>>,
     what: &str,
 ) -> PyResult<T> {
-    let base = toml::Table::try_from(defaults).map_err(|e| parameter_error(format!("{what}: {e}")))?;
+    let base =
+        toml::Table::try_from(defaults).map_err(|e| parameter_error(format!("{what}: {e}")))?;
     let mut entries = Vec::new();
     if let Some(kw) = kwargs {
         for (k, v) in kw.iter() {
