@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 EXT_STAMP := $(VENV)/.ext-built
 RUST_SRC := $(shell find src -name '*.rs') Cargo.toml Cargo.lock
 
-.PHONY: reproduce test test-rust test-python lint bench long-tests venv ext clean
+.PHONY: reproduce test test-rust test-python stubcheck lint bench long-tests venv ext clean
 
 $(STAMP): pyproject.toml requirements-dev.txt
 	$(PYTHON) -m venv $(VENV)
@@ -34,7 +34,11 @@ test-rust:
 	cargo clippy --all-targets --features python -- -D warnings
 	cargo test --quiet
 
-test-python: $(EXT_STAMP)
+# The hand-written stub py/prescribed/_core.pyi against the built extension.
+stubcheck: $(EXT_STAMP)
+	$(PY) -m mypy.stubtest prescribed._core
+
+test-python: $(EXT_STAMP) stubcheck
 	$(PY) -m pytest -q
 
 bench: $(EXT_STAMP)

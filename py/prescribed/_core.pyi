@@ -1,0 +1,408 @@
+"""Type stub of the compiled extension ``prescribed._core`` (src/python/).
+
+Hand-written; ``make stubcheck`` (mypy.stubtest) checks it against the
+built module. Vector inputs are float64 arrays of any strides or sequences
+of numbers; outputs (``out``, ``tau_out``, ``applied_out``) must be
+writeable, C-contiguous float64 arrays of the right length.
+"""
+
+import os
+from collections.abc import Sequence
+from typing import Any, Literal, TypeAlias, TypedDict, final
+
+import numpy as np
+import numpy.typing as npt
+
+_F64Array: TypeAlias = npt.NDArray[np.float64]
+_Vector: TypeAlias = npt.NDArray[np.float64] | Sequence[float]
+_Path: TypeAlias = str | os.PathLike[str]
+_Triple: TypeAlias = tuple[_F64Array, _F64Array, _F64Array]
+_Kind: TypeAlias = Literal["itsmc", "pp_itsmc"]
+
+class _GainCondition(TypedDict):
+    lhs: float
+    rhs: float
+    holds: bool
+    message: str
+
+__version__: str
+
+__all__ = [
+    "__version__",
+    "PrescribedError",
+    "ParameterError",
+    "InputError",
+    "EnvelopeExitError",
+    "TimeOrderError",
+    "TrajectoryError",
+    "ConfigError",
+    "Arm",
+    "Itsmc",
+    "PpItsmc",
+    "IkTrajectory",
+    "PlantEffects",
+    "ExperimentConfig",
+    "ClosedLoop",
+    "instep_header_version",
+    "instep_check_version",
+    "instep_callback_address",
+    "instep_layout",
+    "instep_install",
+    "instep_uninstall",
+    "instep_installed",
+    "instep_refused_calls",
+    "instep_uninitialised_calls",
+    "instep_initial_userdata",
+    "instep_metrics",
+    "instep_signal_names",
+]
+
+class PrescribedError(ValueError):
+    """Base of every prescribed error (a ValueError)."""
+
+class ParameterError(PrescribedError):
+    """An invalid parameter, refused when the object is built."""
+
+class InputError(PrescribedError):
+    """A bad array or value passed to a call (shape, dtype, NaN, ...)."""
+
+class EnvelopeExitError(PrescribedError):
+    """A tracking error reached the edge of psi(t)."""
+
+    joint: int
+    """1-based joint index."""
+    t: float
+    e: float
+    psi: float
+    v: float
+
+class TimeOrderError(PrescribedError):
+    """A controller was called at a time not after its previous call."""
+
+class TrajectoryError(PrescribedError):
+    """An unreachable or singular point of a reference trajectory."""
+
+class ConfigError(PrescribedError):
+    """A configuration or model file that cannot be read."""
+
+@final
+class Arm:
+    """A serial arm of revolute joints: the controllers' nominal model."""
+
+    @staticmethod
+    def default() -> Arm:
+        """The built-in nominal arm (models/arm3dof)."""
+    @staticmethod
+    def from_toml(path: _Path) -> Arm:
+        """An arm described in a TOML file."""
+    @staticmethod
+    def from_toml_str(text: str) -> Arm:
+        """An arm described in TOML text."""
+    def to_toml(self) -> str:
+        """The description as TOML text."""
+    def scaled(self, scale: float) -> Arm:
+        """The same arm with every link's mass and inertia times `scale`."""
+    @property
+    def dof(self) -> int:
+        """Number of joints."""
+    @property
+    def link_names(self) -> list[str]:
+        """Link names."""
+    def mass_matrix(self, q: _Vector) -> _F64Array:
+        """M(q), (n, n)."""
+    def bias(self, q: _Vector, qd: _Vector) -> _F64Array:
+        """C(q, qd) qd + g(q), (n,)."""
+    def coriolis(self, q: _Vector, qd: _Vector) -> _F64Array:
+        """C(q, qd) qd, (n,)."""
+    def gravity(self, q: _Vector) -> _F64Array:
+        """g(q), (n,)."""
+    def inverse_dynamics(self, q: _Vector, qd: _Vector, qdd: _Vector) -> _F64Array:
+        """M(q) qdd + C(q, qd) qd + g(q), (n,)."""
+    def end_effector(self, q: _Vector) -> _F64Array:
+        """End-effector position, (3,), metres."""
+    def end_effector_many(self, qs: npt.NDArray[np.float64]) -> _F64Array:
+        """End-effector positions, (N, n) -> (N, 3)."""
+    def jacobian(self, q: _Vector) -> _F64Array:
+        """Position Jacobian of the end effector, (3, n)."""
+    def jdot_qdot(self, q: _Vector, qd: _Vector) -> _F64Array:
+        """J'(q, qd) qd, (3,)."""
+
+@final
+class Itsmc:
+    """The ITSMC baseline (eq. 5, 9)."""
+
+    def __new__(
+        cls,
+        arm: Arm,
+        *,
+        kp: float = ...,
+        ki1: float = ...,
+        ki2: float = ...,
+        w: float = ...,
+        delta: float = ...,
+        gamma: float = ...,
+    ) -> Itsmc:
+        """ITSMC on the nominal `arm`; keywords override Table I."""
+    @staticmethod
+    def from_toml(path: _Path, arm: Arm | None = None) -> Itsmc:
+        """From the `[itsmc]` table of a TOML file (or its top-level keys)."""
+    def torque(
+        self, t: float, q: _Vector, qd: _Vector, q_ref: _Vector, qd_ref: _Vector, qdd_ref: _Vector
+    ) -> _F64Array:
+        """One control step: the torque at time `t`, (n,)."""
+    def torque_into(
+        self,
+        t: float,
+        q: _Vector,
+        qd: _Vector,
+        q_ref: _Vector,
+        qd_ref: _Vector,
+        qdd_ref: _Vector,
+        out: _F64Array,
+    ) -> None:
+        """One control step written into `out` (e.g. MuJoCo's `d.ctrl`)."""
+    def reset(self) -> None:
+        """Back to the initial state."""
+    def state(self) -> _F64Array:
+        """The internal state as a flat array."""
+    def set_state(self, state: _Vector) -> None:
+        """Restores a state returned by `state()`."""
+    def signals(self) -> dict[str, _F64Array]:
+        """The latest internal signals (`s`), a dict of (n,) arrays."""
+    @property
+    def signal_names(self) -> list[str]:
+        """Flat signal names (CSV column names)."""
+    def params(self) -> dict[str, Any]:
+        """The parameters, as a dict of the TOML keys."""
+    def params_toml(self) -> str:
+        """The parameters as TOML text."""
+    @property
+    def dof(self) -> int:
+        """Number of joints."""
+    @property
+    def kind(self) -> _Kind:
+        """`itsmc`."""
+
+@final
+class PpItsmc:
+    """PP-ITSMC with the adaptive super-twisting reaching law (eq. 20-24)."""
+
+    def __new__(
+        cls,
+        arm: Arm,
+        *,
+        kp: float = ...,
+        ki1: float = ...,
+        ki2: float = ...,
+        w: float = ...,
+        delta_l: float = ...,
+        delta_u: float = ...,
+        mu: float = ...,
+        psi0: _Vector = ...,
+        psi_inf: _Vector = ...,
+        eta: float = ...,
+        delta_s: float = ...,
+        alpha10: float = ...,
+        alpha20: float = ...,
+        alpha30: float = ...,
+        alpha40: float = ...,
+        phi0: _Vector = ...,
+    ) -> PpItsmc:
+        """PP-ITSMC on the nominal `arm`; keywords override Table I."""
+    @staticmethod
+    def from_toml(path: _Path, arm: Arm | None = None) -> PpItsmc:
+        """From the `[pp_itsmc]` table of a TOML file (or its top-level keys)."""
+    def gain_condition(self) -> _GainCondition:
+        """The super-twisting gain condition: lhs, rhs, holds, message."""
+    def psi(self, times: _Vector) -> _F64Array:
+        """psi_i(t) for every time in `times`, (N, n) (eq. 13)."""
+    def torque(
+        self, t: float, q: _Vector, qd: _Vector, q_ref: _Vector, qd_ref: _Vector, qdd_ref: _Vector
+    ) -> _F64Array:
+        """One control step: the torque at time `t`, (n,)."""
+    def torque_into(
+        self,
+        t: float,
+        q: _Vector,
+        qd: _Vector,
+        q_ref: _Vector,
+        qd_ref: _Vector,
+        qdd_ref: _Vector,
+        out: _F64Array,
+    ) -> None:
+        """One control step written into `out` (e.g. MuJoCo's `d.ctrl`)."""
+    def reset(self) -> None:
+        """Back to the initial state."""
+    def state(self) -> _F64Array:
+        """The internal state as a flat array."""
+    def set_state(self, state: _Vector) -> None:
+        """Restores a state returned by `state()`."""
+    def signals(self) -> dict[str, _F64Array]:
+        """The latest signals: s, pi1, v, psi, xi, phi, alpha1..alpha4."""
+    @property
+    def signal_names(self) -> list[str]:
+        """Flat signal names (CSV column names)."""
+    def params(self) -> dict[str, Any]:
+        """The parameters, as a dict of the TOML keys."""
+    def params_toml(self) -> str:
+        """The parameters as TOML text."""
+    @property
+    def dof(self) -> int:
+        """Number of joints."""
+    @property
+    def kind(self) -> _Kind:
+        """`pp_itsmc`."""
+
+@final
+class IkTrajectory:
+    """Joint-space reference from the Cartesian path of eq. 27."""
+
+    def __new__(
+        cls,
+        arm: Arm,
+        *,
+        x0: float = ...,
+        vx: float = ...,
+        y0: float = ...,
+        ay: float = ...,
+        wy: float = ...,
+        z0: float = ...,
+        az: float = ...,
+        wz: float = ...,
+    ) -> IkTrajectory:
+        """The paper's path through the elbow arm's IK; keywords override eq. 27."""
+    @property
+    def dof(self) -> int:
+        """Number of joints."""
+    def reference(self, t: float) -> _Triple:
+        """(q_d, q_d', q_d'') at time `t`, each (n,)."""
+    def sample(self, times: _Vector) -> _Triple:
+        """(q_d, q_d', q_d'') at every time of `times`, each (N, n)."""
+    def cartesian(self, times: _Vector) -> _F64Array:
+        """Desired end-effector positions p(t), (N, 3)."""
+
+@final
+class PlantEffects:
+    """The paper's friction and disturbance injected into the plant."""
+
+    def __new__(
+        cls,
+        dof: int | None = None,
+        *,
+        friction: bool = ...,
+        disturbance: bool = ...,
+        friction_scale: float = ...,
+        disturbance_scale: float = ...,
+        frequency_scale: float = ...,
+        friction_model: dict[str, Any] = ...,
+        disturbance_model: dict[str, Any] = ...,
+    ) -> PlantEffects:
+        """`dof` joints (default 3); keywords: the `[plant]` TOML keys."""
+    @property
+    def dof(self) -> int:
+        """Number of joints."""
+    def applied(self, t: float, q: _Vector, qd: _Vector) -> _F64Array:
+        """The applied generalised force -(f_r(qd) + tau_d(t, q)), (n,)."""
+    def applied_into(self, t: float, q: _Vector, qd: _Vector, out: _F64Array) -> None:
+        """The applied force written into `out` (e.g. `d.qfrc_applied`)."""
+    def friction(self, qd: _Vector) -> _F64Array:
+        """The friction torque f_r(qd), (n,)."""
+    def disturbance(self, t: float, q: _Vector) -> _F64Array:
+        """The disturbance tau_d(t, q), (n,)."""
+    def to_toml(self) -> str:
+        """The configuration as TOML text."""
+
+@final
+class ExperimentConfig:
+    """A validated experiment configuration (`configs/paper.toml`)."""
+
+    @staticmethod
+    def default(dof: int = 3) -> ExperimentConfig:
+        """The paper's set-up (Table I, eq. 27, section V)."""
+    @staticmethod
+    def from_toml(path: _Path, dof: int = 3) -> ExperimentConfig:
+        """Reads and validates a TOML file."""
+    @staticmethod
+    def from_toml_str(text: str, dof: int = 3) -> ExperimentConfig:
+        """Parses and validates TOML text."""
+    def to_toml(self, resolved: bool = False, dof: int = 3) -> str:
+        """The configuration as TOML (with `resolved`, every default spelled out)."""
+    @property
+    def steps(self) -> int:
+        """Number of control steps, round(duration / dt)."""
+    def itsmc(self, arm: Arm) -> Itsmc:
+        """The ITSMC of this configuration on `arm`."""
+    def pp_itsmc(self, arm: Arm) -> PpItsmc:
+        """The PP-ITSMC of this configuration on `arm`."""
+    def plant_effects(self, dof: int = 3) -> PlantEffects:
+        """The plant effects of this configuration."""
+    def trajectory(self, arm: Arm) -> IkTrajectory:
+        """The reference trajectory of this configuration on `arm`."""
+
+@final
+class ClosedLoop:
+    """One simulation's control loop: controller + reference + plant effects."""
+
+    def __new__(cls, controller: Itsmc | PpItsmc, reference: IkTrajectory, effects: PlantEffects) -> ClosedLoop:
+        """The controller is copied in with its current state."""
+    def step(self, t: float, q: _Vector, qd: _Vector, tau_out: _F64Array, applied_out: _F64Array) -> None:
+        """One step at `t`: torque into `tau_out`, -(f_r + tau_d) into `applied_out`."""
+    def reference(self) -> _Triple:
+        """The reference of the latest step: (q_d, q_d', q_d'')."""
+    def signals(self) -> dict[str, _F64Array]:
+        """The latest controller signals."""
+    @property
+    def signal_names(self) -> list[str]:
+        """Flat signal names."""
+    def signals_flat(self) -> _F64Array:
+        """The latest signals as a flat array, in `signal_names` order."""
+    def state(self) -> _F64Array:
+        """The controller's flat state."""
+    def set_state(self, state: _Vector) -> None:
+        """Restores a controller state."""
+    def reset(self) -> None:
+        """Back to the controller's initial state."""
+    @property
+    def kind(self) -> _Kind:
+        """`itsmc` or `pp_itsmc`."""
+    @property
+    def dof(self) -> int:
+        """Number of joints."""
+
+# In-step controller (src/python/instep.rs), wrapped by prescribed.instep.
+
+def instep_header_version() -> int:
+    """`mjVERSION_HEADER` of the headers the extension was built against."""
+
+def instep_check_version(running: int) -> None:
+    """Checks a running MuJoCo version against the headers; raises ConfigError."""
+
+def instep_callback_address() -> int:
+    """Address of the C control callback, for a ctypes function pointer."""
+
+def instep_layout(n: int) -> dict[str, Any]:
+    """The userdata layout for `n` joints: total, magic, blocks, header."""
+
+def instep_install(loops: list[ClosedLoop], envelopes: list[PpItsmc], transient: float) -> int:
+    """Installs `loops` (one slot each); raises if one is installed already."""
+
+def instep_uninstall() -> bool:
+    """Withdraws the configuration; False if none was installed."""
+
+def instep_installed() -> bool:
+    """Whether a configuration is installed."""
+
+def instep_refused_calls() -> int:
+    """Callback calls refused since the last install."""
+
+def instep_uninitialised_calls() -> int:
+    """Callback calls on uninitialised userdata since the last install."""
+
+def instep_initial_userdata(slots: Sequence[int]) -> _F64Array:
+    """Initial userdata rows, (len(slots), total)."""
+
+def instep_metrics(userdata: npt.NDArray[np.float64], n: int) -> dict[str, _F64Array]:
+    """Finished online metrics of userdata rows: (nsim, n) arrays plus `samples`."""
+
+def instep_signal_names(cl: ClosedLoop) -> list[str]:
+    """The signal names of a loop's userdata signal block."""
