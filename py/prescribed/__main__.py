@@ -10,7 +10,7 @@ from typing import Optional, Sequence
 def _reproduce(args: argparse.Namespace) -> int:
     from .experiment import reproduce
 
-    res = reproduce(args.config, args.out, overwrite=args.overwrite, progress=not args.quiet)
+    res = reproduce(args.config, args.out, overwrite=args.overwrite, progress=not args.quiet, loop=args.loop)
     for label, ep in res.episodes.items():
         line = f"{label:9s} {ep.status:14s} steps={ep.data.shape[0]}"
         if label in res.metrics:
@@ -45,6 +45,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     p.add_argument("--out", default="results/paper", help="output folder (default results/paper)")
     p.add_argument("--overwrite", action="store_true", help="replace results already in --out")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
+    p.add_argument("--loop", choices=["instep", "python"], default="instep",
+                   help="controller inside MuJoCo's step (default) or the Python-driven reference loop")
     p.set_defaults(func=_reproduce)
 
     p = sub.add_parser("bench", help="cost of the controlled step against MuJoCo's own")

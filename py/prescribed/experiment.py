@@ -27,7 +27,9 @@ import numpy as np
 
 from . import _core, figures, io, metrics, report
 from ._core import Arm, ClosedLoop, ExperimentConfig
+from .batch import run_episode_fast
 from .episode import EpisodeResult, run_episode
+from .instep import userdata_size
 from .mjcf import DEFAULT_MJCF, PlantParams
 from .plant import MujocoPlant
 
@@ -85,15 +87,27 @@ def run_paper_episodes(
     cfg_dict: dict[str, Any],
     base: Path = REPO_ROOT,
     progress: bool = False,
+    loop: str = "instep",
 ) -> tuple[dict[str, EpisodeResult], Arm, Any]:
-    """Run both controllers on the configured plant; return their episodes."""
+    """Run both controllers on the configured plant; return their episodes.
+
+    ``loop="instep"`` (default) runs the controller inside MuJoCo's step
+    (:func:`prescribed.batch.run_episode_fast`); ``loop="python"`` runs the
+    Python-driven reference loop (:func:`prescribed.episode.run_episode`).
+    Both give bit-identical logs (tested).
+    """
+    if loop not in ("instep", "python"):
+        raise ValueError(f"loop must be 'instep' or 'python', got {loop!r}")
     model_cfg = cfg_dict.get("model", {})
     nominal = _resolve(model_cfg.get("nominal"), base)
     arm = Arm.from_toml(nominal) if nominal else Arm.default()
     mjcf_path = _resolve(model_cfg.get("mjcf"), base) or DEFAULT_MJCF
     run = cfg_dict["run"]
     plant = MujocoPlant.build(
-        PlantParams(mass_scale=float(model_cfg["mass_scale"])), mjcf_path, timestep=float(run["dt"])
+        PlantParams(mass_scale=float(model_cfg["mass_scale"])),
+        mjcf_path,
+        timestep=float(run["dt"]),
+        nuserdata=userdata_size(arm.dof),
     )
     reference = cfg.trajectory(arm)
     effects = cfg.plant_effects(arm.dof)
@@ -103,11 +117,17 @@ def run_paper_episodes(
     pp_ctrl = cfg.pp_itsmc(arm)
     ctrls = {"ITSMC": cfg.itsmc(arm), "PP-ITSMC": pp_ctrl}
     episodes = {}
+    transient = float(run["transient"])
     for label, _stem in CONTROLLERS:
-        loop = ClosedLoop(ctrls[label], reference, effects)
-        episodes[label] = run_episode(
-            plant, loop, cfg.steps, q0, qd0, reference, pp_ctrl.psi, label, progress=progress
-        )
+        cl = ClosedLoop(ctrls[label], reference, effects)
+        if loop == "python":
+            episodes[label] = run_episode(
+                plant, cl, cfg.steps, q0, qd0, reference, pp_ctrl.psi, label, progress=progress
+            )
+        else:
+            episodes[label] = run_episode_fast(
+                plant, cl, cfg.steps, q0, qd0, reference, pp_ctrl.psi, label, pp_ctrl, transient
+            )
     return episodes, arm, pp_ctrl
 
 
@@ -135,6 +155,7 @@ def reproduce(
     overwrite: bool = False,
     progress: bool = True,
     write_figures: bool = True,
+    loop: str = "instep",
 ) -> ReproduceResult:
     """Run the paper's comparison and write every result file into ``out``.
 
@@ -142,7 +163,7 @@ def reproduce(
     """
     cfg, cfg_dict, base = load_config(config)
     out = io.prepare_output_dir(out, overwrite=overwrite)
-    episodes, arm, pp_ctrl = run_paper_episodes(cfg, cfg_dict, base, progress=progress)
+    episodes, arm, pp_ctrl = run_paper_episodes(cfg, cfg_dict, base, progress=progress, loop=loop)
 
     transient = float(cfg_dict["run"]["transient"])
     psi_inf = np.asarray(cfg_dict["pp_itsmc"]["psi_inf"], dtype=float)

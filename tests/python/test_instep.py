@@ -1,0 +1,180 @@
+"""The controller inside MuJoCo's step (mjcb_control) and the batch runner.
+
+Every fast path must give what the Python-driven reference loop gives, bit
+for bit; the callback must refuse what it was not configured for.
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+
+import prescribed as pp
+from prescribed import metrics
+from prescribed.batch import run_batch, run_episode_fast
+from prescribed.episode import run_episode
+from prescribed.instep import InStep, InStepError, check_model, userdata_size
+from prescribed.mjcf import PlantParams
+from prescribed.plant import MujocoPlant, build_plant_model
+
+STEPS = 3000
+
+
+@pytest.fixture(scope="module")
+def setup():
+    cfg = pp.ExperimentConfig.default()
+    arm = pp.Arm.default()
+    ref = cfg.trajectory(arm)
+    eff = cfg.plant_effects(3)
+    env = cfg.pp_itsmc(arm)
+    q0 = ref.reference(0.0)[0] + np.array([0.2, -0.1, 0.15])
+    return cfg, arm, ref, eff, env, q0, np.zeros(3)
+
+
+LOOP_OPTIONS = [
+    {},
+    {"noise_q": 1e-4, "noise_qd": 1e-3, "seed": 3},
+    {"delay_steps": 3},
+    {"control_period": 4},
+    {"torque_limit": 250.0},
+]
+
+
+@pytest.mark.parametrize("kind", ["itsmc", "pp_itsmc"])
+@pytest.mark.parametrize("opts", LOOP_OPTIONS, ids=lambda o: ",".join(o) or "ideal")
+@pytest.mark.parametrize("integrator", ["euler", "implicitfast"])
+def test_fast_path_equals_python_loop_bit_for_bit(setup, kind, opts, integrator):
+    cfg, arm, ref, eff, env, q0, qd0 = setup
+    plant = MujocoPlant.build(
+        PlantParams(mass_scale=1.3), timestep=0.001, integrator=integrator,
+        nuserdata=userdata_size(3, opts.get("delay_steps", 0)),
+    )
+    ctrl = getattr(cfg, kind)(arm)
+    a = run_episode(plant, pp.ClosedLoop(ctrl, ref, eff, **opts), STEPS, q0, qd0, ref, env.psi, kind)
+    b = run_episode_fast(plant, pp.ClosedLoop(ctrl, ref, eff, **opts), STEPS, q0, qd0, ref, env.psi, kind, env)
+    assert a.columns == b.columns
+    assert a.status == b.status
+    assert a.data.shape == b.data.shape and a.data.shape[0] > 100
+    np.testing.assert_array_equal(a.data, b.data)
+
+
+def test_online_metrics_equal_the_metrics_module(setup):
+    cfg, arm, ref, eff, env, q0, qd0 = setup
+    plant = MujocoPlant.build(PlantParams(mass_scale=1.3), timestep=0.001, nuserdata=userdata_size(3))
+    for kind in ("itsmc", "pp_itsmc"):
+        loop = pp.ClosedLoop(getattr(cfg, kind)(arm), ref, eff)
+        ep = run_episode(plant, loop, STEPS, q0, qd0, ref, env.psi, kind)
+        offline = metrics.episode_metrics(ep.log, transient=2.0, psi_inf=[0.005] * 3, cartesian=False)
+        res = run_batch(plant.model, [loop], [0], q0, qd0, STEPS, env, 2.0)
+        assert res.status == ["ok"]
+        for name in ("rmse", "rmse_ss", "max_abs_error", "max_abs_error_ss", "iae", "settling_time",
+                     "envelope_margin", "chattering_ss", "control_energy", "peak_torque"):
+            np.testing.assert_allclose(res.metrics[name][0], getattr(offline, name), rtol=1e-9, err_msg=name)
+
+
+def test_batched_controllers_equal_one_controller_per_simulation(setup):
+    cfg, arm, ref, eff, env, q0, qd0 = setup
+    nud = userdata_size(3)
+    models = [build_plant_model(PlantParams(mass_scale=s), timestep=0.001, nuserdata=nud) for s in (0.9, 1.0, 1.3, 1.6)]
+    loops = [pp.ClosedLoop(cfg.itsmc(arm), ref, eff), pp.ClosedLoop(cfg.pp_itsmc(arm), ref, eff)]
+    slots = [0, 1, 1, 0]
+    together = run_batch(models, loops, slots, q0, qd0, 1500, env, 0.5, chunk=400, nthread=2, record=True)
+    for i, (m, k) in enumerate(zip(models, slots)):
+        alone = run_batch(m, [loops[k]], [0], q0, qd0, 1500, env, 0.5, chunk=1500, nthread=1, record=True)
+        assert together.status[i] == alone.status[0] == "ok"
+        np.testing.assert_array_equal(together.records["ctrl"][i], alone.records["ctrl"][0])
+        np.testing.assert_array_equal(together.records["qpos"][i], alone.records["qpos"][0])
+        for name, v in together.metrics.items():
+            np.testing.assert_array_equal(v[i], alone.metrics[name][0], err_msg=name)
+
+
+def test_a_failing_simulation_does_not_stop_the_others(setup):
+    cfg, arm, ref, eff, env, q0, qd0 = setup
+    nud = userdata_size(3)
+    good = build_plant_model(PlantParams(mass_scale=1.3), timestep=0.001, nuserdata=nud)
+    # a plant 40x heavier than the model: the PP-ITSMC error leaves psi
+    heavy = build_plant_model(PlantParams(mass_scale=40.0), timestep=0.001, nuserdata=nud)
+    # a plant with a timestep far too large: diverges
+    wild = build_plant_model(PlantParams(mass_scale=0.05), timestep=0.05, nuserdata=nud)
+    loops = [pp.ClosedLoop(cfg.pp_itsmc(arm), ref, eff), pp.ClosedLoop(cfg.itsmc(arm), ref, eff)]
+    res = run_batch([good, heavy, wild, good], loops, [0, 0, 1, 1], q0, qd0, 2000, env, 0.5, chunk=250)
+    assert res.status[0] == "ok" and res.status[3] == "ok", res.status
+    assert res.status[1] == "envelope_exit", res.message[1]
+    assert 1 <= res.exit_joint[1] <= 3 and 0 < res.t_end[1] < 2.0
+    assert abs(res.exit_values[1, 2]) >= 1.0  # |v| = |e / psi| reached the band edge
+    assert res.status[2] == "diverged", (res.status[2], res.message[2])
+    assert res.steps_done[0] == res.steps_done[3] == 2000
+
+
+def test_install_twice_is_refused(setup):
+    cfg, arm, ref, eff, env, *_ = setup
+    loop = pp.ClosedLoop(cfg.pp_itsmc(arm), ref, eff)
+    with InStep([loop], env):
+        with pytest.raises(InStepError, match="already installed"):
+            with InStep([loop], env):
+                pass
+    assert not pp._core.instep_installed()
+    assert mujoco.get_mjcb_control() is None
+
+
+def test_callback_is_removed_even_when_the_block_raises(setup):
+    cfg, arm, ref, eff, env, *_ = setup
+    loop = pp.ClosedLoop(cfg.pp_itsmc(arm), ref, eff)
+    with pytest.raises(RuntimeError):
+        with InStep([loop], env):
+            raise RuntimeError("boom")
+    assert not pp._core.instep_installed()
+    assert mujoco.get_mjcb_control() is None
+
+
+def test_version_other_than_the_headers_is_refused():
+    built = pp._core.instep_header_version()
+    assert built == mujoco.mj_version()
+    pp._core.instep_check_version(built)
+    with pytest.raises(pp.ConfigError, match="struct offsets"):
+        pp._core.instep_check_version(built + 1)
+
+
+def test_models_it_was_not_built_for_are_refused(setup):
+    cfg, arm, ref, eff, env, q0, qd0 = setup
+    with pytest.raises(InStepError, match="nuserdata"):
+        check_model(build_plant_model(timestep=0.001), 3)
+    with pytest.raises(InStepError, match="RK4"):
+        check_model(build_plant_model(timestep=0.001, integrator="rk4", nuserdata=userdata_size(3)), 3)
+    with pytest.raises(InStepError, match="joints"):
+        check_model(build_plant_model(timestep=0.001, nuserdata=userdata_size(3)), 2)
+    # A foreign model stepped while the callback is installed: left alone, counted, reported.
+    foreign = mujoco.MjModel.from_xml_string(
+        '<mujoco><worldbody><body><joint name="j" type="hinge"/><geom size=".1"/></body></worldbody>'
+        '<actuator><motor joint="j"/></actuator></mujoco>'
+    )
+    d = mujoco.MjData(foreign)
+    loop = pp.ClosedLoop(cfg.pp_itsmc(arm), ref, eff)
+    with InStep([loop], env) as ins:
+        mujoco.mj_step(foreign, d)
+        with pytest.raises(InStepError, match="refused 1"):
+            ins.check()
+    assert d.ctrl[0] == 0.0
+    # Uninitialised userdata: the arm stepped without InStep.initial_userdata.
+    m = build_plant_model(timestep=0.001, nuserdata=userdata_size(3))
+    d = mujoco.MjData(m)
+    with InStep([loop], env) as ins:
+        mujoco.mj_step(m, d)
+        with pytest.raises(InStepError, match="not initialised"):
+            ins.check()
+    np.testing.assert_array_equal(d.ctrl, 0.0)
+
+
+def test_rk4_is_refused_by_the_callback_itself(setup):
+    cfg, arm, ref, eff, env, q0, qd0 = setup
+    m = build_plant_model(timestep=0.001, integrator="rk4", nuserdata=userdata_size(3))
+    d = mujoco.MjData(m)
+    loop = pp.ClosedLoop(cfg.pp_itsmc(arm), ref, eff)
+    with InStep([loop], env) as ins:
+        d.userdata[:] = ins.initial_userdata([0])[0]
+        d.qpos[:] = q0
+        mujoco.mj_step(m, d)
+        with pytest.raises(InStepError, match="RK4"):
+            ins.check()
+    np.testing.assert_array_equal(d.ctrl, 0.0)
