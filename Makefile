@@ -24,7 +24,7 @@ $(EXT_STAMP): $(STAMP) $(RUST_SRC) pyproject.toml
 ext: $(EXT_STAMP)
 
 reproduce: $(EXT_STAMP)
-	$(PY) -m prescribed reproduce $(ARGS)
+	$(PY) -m prescribed reproduce --overwrite $(ARGS)
 
 test: test-rust test-python
 
