@@ -10,7 +10,7 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use crate::control::{AnyController, Controller};
-use crate::error::{check_vector, rule, Error, Result};
+use crate::error::{check_finite, check_vector, rule, Error, Result};
 use crate::plant::PlantEffects;
 use crate::trajectory::JointTrajectory;
 
@@ -108,6 +108,7 @@ pub struct ClosedLoop {
     q_del: Vec<f64>,
     qd_del: Vec<f64>,
     tau_new: Vec<f64>,
+    applied_new: Vec<f64>,
 }
 
 impl std::fmt::Debug for ClosedLoop {
@@ -168,6 +169,7 @@ impl ClosedLoop {
             q_del: vec![0.0; n],
             qd_del: vec![0.0; n],
             tau_new: vec![0.0; n],
+            applied_new: vec![0.0; n],
         })
     }
 
@@ -281,6 +283,11 @@ impl ClosedLoop {
         check_vector("qd", qd, n)?;
         self.reference
             .eval_into(t, &mut self.q_ref, &mut self.qd_ref, &mut self.qdd_ref)?;
+        // The applied force first, and checked: finite inputs can still
+        // overflow (a huge q' or friction coefficient), and nothing
+        // non-finite may reach the plant; on error nothing is written.
+        self.effects.applied_into(t, q, qd, &mut self.applied_new);
+        check_finite("applied (plant effects)", &self.applied_new)?;
         let k = self.step_index;
         let cfg = &self.config;
         for i in 0..n {
@@ -328,7 +335,7 @@ impl ClosedLoop {
         } else {
             (&self.q_meas, &self.qd_meas)
         };
-        if k % cfg.control_period as u64 == 0 {
+        if k.is_multiple_of(cfg.control_period as u64) {
             self.controller.torque_into(
                 t,
                 q_ctrl,
@@ -350,7 +357,7 @@ impl ClosedLoop {
             self.history[slot + n..slot + 2 * n].copy_from_slice(&self.qd_meas);
         }
         tau.copy_from_slice(&self.held_tau);
-        self.effects.applied_into(t, q, qd, applied);
+        applied.copy_from_slice(&self.applied_new);
         self.step_index = k + 1;
         Ok(())
     }

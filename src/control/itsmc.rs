@@ -31,6 +31,8 @@ pub struct Itsmc {
     s: Vec<f64>,
     acc: Vec<f64>,
     out: Vec<f64>,
+    // This call's advanced integrals, integrands and s (blocks of n).
+    next: Vec<f64>,
     ws: Workspace,
 }
 
@@ -51,6 +53,7 @@ impl Itsmc {
             s: vec![0.0; n],
             acc: vec![0.0; n],
             out: vec![0.0; n],
+            next: vec![0.0; 3 * n],
             ws: Workspace::new(n),
         })
     }
@@ -107,7 +110,9 @@ impl Controller for Itsmc {
             let de = qd[i] - qd_ref[i];
             let s = self.surface.value(e, de, integral);
             self.acc[i] = -(-qdd_ref[i] + self.surface.rate_without_ddx(e, de) + k * sgn(s));
-            self.s[i] = s;
+            self.next[i] = integral;
+            self.next[n + i] = self.surface.integrand(e, de);
+            self.next[2 * n + i] = s;
         }
         self.model.rnea_into(
             &mut self.ws,
@@ -124,13 +129,20 @@ impl Controller for Itsmc {
                 value: self.out[i],
             });
         }
+        // The new state must be finite too (set_state refuses anything else).
+        if let Some(k) = self.next.iter().position(|x| !x.is_finite()) {
+            return Err(Error::NonFinite {
+                name: "ITSMC state [integral, integrand, s]".into(),
+                index: k,
+                value: self.next[k],
+            });
+        }
         tau.copy_from_slice(&self.out);
         // Commit the state.
         for i in 0..n {
-            self.integral[i] += self.integrand[i] * dt;
-            let e = q[i] - q_ref[i];
-            let de = qd[i] - qd_ref[i];
-            self.integrand[i] = self.surface.integrand(e, de);
+            self.s[i] = self.next[2 * n + i];
+            self.integral[i] = self.next[i];
+            self.integrand[i] = self.next[n + i];
         }
         self.has_prev = true;
         self.t_prev = t;

@@ -196,10 +196,7 @@ pub struct ControllerFile {
 impl ControllerFile {
     /// Parses TOML text; `source_name` names it in errors (with line and column).
     pub fn from_toml_str(text: &str, source_name: &str) -> Result<Self> {
-        toml::from_str(text).map_err(|e| Error::Toml {
-            source_name: source_name.to_string(),
-            message: e.to_string(),
-        })
+        toml::from_str(text).map_err(|e| Error::toml(&e, text, source_name))
     }
 
     /// Reads a TOML file.

@@ -25,6 +25,9 @@ use crate::performance::{ErrorTransform, PerformanceFunction, TransformedError};
 /// Number of logged signals per joint: s, pi1, v, psi, xi, phi, alpha1..alpha4.
 pub const SIGNALS_PER_JOINT: usize = 10;
 
+/// Blocks of `PpItsmc::next`.
+const NEXT_BLOCKS: usize = 11;
+
 /// PP-ITSMC with its state: surface and reaching-law integrals, phi per joint.
 #[derive(Debug, Clone)]
 pub struct PpItsmc {
@@ -48,6 +51,8 @@ pub struct PpItsmc {
     // Scratch.
     tr: Vec<TransformedError>,
     tr_next: Vec<TransformedError>,
+    // This call's values, joint-major blocks:
+    // [psi.., s.., phi.., i_s.., i_r.., f_s.., f_r.., a1.., a2.., a3.., a4..].
     next: Vec<f64>,
     acc: Vec<f64>,
     out: Vec<f64>,
@@ -90,7 +95,7 @@ impl PpItsmc {
             signals: vec![0.0; SIGNALS_PER_JOINT * n],
             tr: vec![TransformedError::default(); n],
             tr_next: vec![TransformedError::default(); n],
-            next: vec![0.0; 4 * n],
+            next: vec![0.0; NEXT_BLOCKS * n],
             acc: vec![0.0; n],
             out: vec![0.0; n],
             ws: Workspace::new(n),
@@ -176,8 +181,10 @@ impl Controller for PpItsmc {
         )?;
         let dt = elapsed(self.has_prev, self.t_prev, t)?;
         // Pass 1: the error transformation (the only step that can fail per joint).
+        // Every joint's psi shares mu, hence exp(-mu t).
+        let decay = PerformanceFunction::decay(self.params.mu, t);
         for i in 0..n {
-            let p = self.psi[i].eval(t);
+            let p = self.psi[i].eval_decay(decay);
             let e = q[i] - q_ref[i];
             let de = qd[i] - qd_ref[i];
             self.next[i] = p.psi;
@@ -192,10 +199,20 @@ impl Controller for PpItsmc {
             let s = self.surface.value(te.pi1, te.dpi1, i_s);
             let g = self.reaching.gains(phi);
             let u_ar = self.reaching.output(s, &g, i_r);
-            let num = te.dxi * te.theta1 + self.surface.rate_without_ddx(te.pi1, te.dpi1) + u_ar;
+            // rate_without_ddx = Kp pi1' + integrand, with the integrand computed once.
+            let f_s = self.surface.integrand(te.pi1, te.dpi1);
+            let num = te.dxi * te.theta1 + self.surface.kp * te.dpi1 + f_s + u_ar;
             self.acc[i] = -(num / te.xi + te.theta2 - qdd_ref[i]);
-            self.next[n + i] = s;
-            self.next[2 * n + i] = phi;
+            let next = &mut self.next;
+            next[n + i] = s;
+            next[2 * n + i] = phi;
+            next[3 * n + i] = i_s;
+            next[4 * n + i] = i_r;
+            next[5 * n + i] = f_s;
+            next[6 * n + i] = self.reaching.integrand(s, &g);
+            for (k, gk) in g.into_iter().enumerate() {
+                next[(7 + k) * n + i] = gk;
+            }
         }
         self.model.rnea_into(
             &mut self.ws,
@@ -212,6 +229,14 @@ impl Controller for PpItsmc {
                 value: self.out[i],
             });
         }
+        // The new state must be finite too (set_state refuses anything else).
+        if let Some(k) = self.next[n..7 * n].iter().position(|x| !x.is_finite()) {
+            return Err(Error::NonFinite {
+                name: "PP-ITSMC state [s, phi, i_surface, i_reach, f_surface, f_reach]".into(),
+                index: k,
+                value: self.next[n + k],
+            });
+        }
         tau.copy_from_slice(&self.out);
         // Commit: integrals and phi advanced, then this call's integrands stored.
         for i in 0..n {
@@ -219,12 +244,17 @@ impl Controller for PpItsmc {
             let psi = self.next[i];
             let s = self.next[n + i];
             let phi = self.next[2 * n + i];
-            self.i_surface[i] += self.f_surface[i] * dt;
-            self.i_reach[i] += self.f_reach[i] * dt;
+            self.i_surface[i] = self.next[3 * n + i];
+            self.i_reach[i] = self.next[4 * n + i];
             self.phi[i] = phi;
-            let g = self.reaching.gains(phi);
-            self.f_surface[i] = self.surface.integrand(te.pi1, te.dpi1);
-            self.f_reach[i] = self.reaching.integrand(s, &g);
+            let g = [
+                self.next[7 * n + i],
+                self.next[8 * n + i],
+                self.next[9 * n + i],
+                self.next[10 * n + i],
+            ];
+            self.f_surface[i] = self.next[5 * n + i];
+            self.f_reach[i] = self.next[6 * n + i];
             self.phi_rate[i] = self.reaching.phi_rate(s);
             let sig = &mut self.signals;
             for (block, value) in [s, te.pi1, te.v, psi, te.xi, phi, g[0], g[1], g[2], g[3]]

@@ -65,6 +65,8 @@ fn default_gravity() -> [f64; 3] {
 pub(crate) struct LinkData {
     pub origin: Vector3<f64>,
     pub fixed: Matrix3<f64>,
+    /// `rpy` is zero: `fixed` is the identity and the recursions skip it.
+    pub fixed_is_identity: bool,
     pub axis: Vector3<f64>,
     pub mass: f64,
     pub com: Vector3<f64>,
@@ -153,11 +155,12 @@ impl SerialChain {
 
     /// Parses a chain from TOML text; `source_name` names it in errors.
     pub fn from_toml_str(text: &str, source_name: &str) -> Result<Self> {
-        let file: ChainFile = toml::from_str(text).map_err(|e| Error::Toml {
-            source_name: source_name.to_string(),
-            message: e.to_string(),
-        })?;
-        SerialChain::new(&file.name, file.links, file.gravity, file.end_effector)
+        let file: ChainFile =
+            toml::from_str(text).map_err(|e| Error::toml(&e, text, source_name))?;
+        SerialChain::new(&file.name, file.links, file.gravity, file.end_effector).map_err(|e| {
+            let key = e.param_name().unwrap_or_default().to_string();
+            e.in_file(text, source_name, &key)
+        })
     }
 
     /// Reads a chain from a TOML file.
@@ -274,6 +277,7 @@ fn validate_link(i: usize, link: &Link) -> Result<LinkData> {
     Ok(LinkData {
         origin: Vector3::from(link.origin),
         fixed: rotation::rpy(link.rpy[0], link.rpy[1], link.rpy[2]),
+        fixed_is_identity: link.rpy == [0.0; 3],
         axis: axis / norm,
         mass: link.mass,
         com: Vector3::from(link.com),

@@ -67,7 +67,12 @@ impl SerialChain {
         };
         for i in 0..n {
             let l = &self.data[i];
-            let r = l.fixed * rotation::axis_angle(&l.axis, q[i]);
+            let turn = rotation::axis_angle(&l.axis, q[i]);
+            let r = if l.fixed_is_identity {
+                turn
+            } else {
+                l.fixed * turn
+            };
             let rt = r.transpose();
             let qdi = qd.map_or(0.0, |v| v[i]);
             let qddi = qdd.map_or(0.0, |v| v[i]);

@@ -56,7 +56,21 @@ impl PerformanceFunction {
     /// psi, psi' and psi'' at time `t` (eq. 13 and its derivatives).
     #[inline]
     pub fn eval(&self, t: f64) -> PsiValue {
-        let a = (self.psi0 - self.psi_inf) * (-self.mu * t).exp();
+        self.eval_decay(Self::decay(self.mu, t))
+    }
+
+    /// The decay factor `exp(-mu t)` of eq. 13, shared by every performance
+    /// function of rate `mu` (see [`Self::eval_decay`]).
+    #[inline]
+    pub fn decay(mu: f64, t: f64) -> f64 {
+        (-mu * t).exp()
+    }
+
+    /// psi, psi' and psi'' given `decay = exp(-mu t)` ([`Self::decay`] with
+    /// this function's `mu`); equal to [`Self::eval`] at that `t`.
+    #[inline]
+    pub fn eval_decay(&self, decay: f64) -> PsiValue {
+        let a = (self.psi0 - self.psi_inf) * decay;
         PsiValue {
             psi: a + self.psi_inf,
             dpsi: -self.mu * a,
