@@ -97,6 +97,7 @@ pub struct ClosedLoop {
     config: LoopConfig,
     // Loop state (see `state_into`).
     step_index: u64,
+    t_last: f64,
     history: Vec<f64>,
     held_tau: Vec<f64>,
     // Scratch.
@@ -160,6 +161,7 @@ impl ClosedLoop {
             history: vec![0.0; config.delay_steps * 2 * n],
             config,
             step_index: 0,
+            t_last: 0.0,
             held_tau: vec![0.0; n],
             q_ref: vec![0.0; n],
             qd_ref: vec![0.0; n],
@@ -202,14 +204,15 @@ impl ClosedLoop {
     pub fn reset(&mut self) {
         self.controller.reset();
         self.step_index = 0;
+        self.t_last = 0.0;
         self.history.iter_mut().for_each(|x| *x = 0.0);
         self.held_tau.iter_mut().for_each(|x| *x = 0.0);
     }
 
     /// Length of the flat loop state: the controller's, then
-    /// `[step_index, history (delay_steps * 2n), held_tau (n)]`.
+    /// `[step_index, t_last, history (delay_steps * 2n), held_tau (n)]`.
     pub fn state_len(&self) -> usize {
-        self.controller.state_len() + 1 + self.history.len() + self.dof()
+        self.controller.state_len() + 2 + self.history.len() + self.dof()
     }
 
     /// Writes the loop state (see [`Self::state_len`]).
@@ -217,9 +220,10 @@ impl ClosedLoop {
         let c = self.controller.state_len();
         self.controller.state_into(&mut out[..c]);
         out[c] = self.step_index as f64;
+        out[c + 1] = self.t_last;
         let h = self.history.len();
-        out[c + 1..c + 1 + h].copy_from_slice(&self.history);
-        out[c + 1 + h..c + 1 + h + self.dof()].copy_from_slice(&self.held_tau);
+        out[c + 2..c + 2 + h].copy_from_slice(&self.history);
+        out[c + 2 + h..c + 2 + h + self.dof()].copy_from_slice(&self.held_tau);
     }
 
     /// Restores a state written by [`Self::state_into`].
@@ -240,11 +244,12 @@ impl ClosedLoop {
             ));
         }
         let h = self.history.len();
-        check_vector("state", &state[c + 1..], h + self.dof())?;
+        check_vector("state", &state[c + 1..], 1 + h + self.dof())?;
         self.controller.set_state(&state[..c])?;
         self.step_index = k as u64;
-        self.history.copy_from_slice(&state[c + 1..c + 1 + h]);
-        self.held_tau.copy_from_slice(&state[c + 1 + h..]);
+        self.t_last = state[c + 1];
+        self.history.copy_from_slice(&state[c + 2..c + 2 + h]);
+        self.held_tau.copy_from_slice(&state[c + 2 + h..]);
         Ok(())
     }
 
@@ -281,6 +286,21 @@ impl ClosedLoop {
         }
         check_vector("q", q, n)?;
         check_vector("qd", qd, n)?;
+        if !t.is_finite() {
+            return Err(Error::NonFinite {
+                name: "t".into(),
+                index: 0,
+                value: t,
+            });
+        }
+        // Checked on every step, held ones too (the controller checks only
+        // the steps it runs on).
+        if self.step_index > 0 && t <= self.t_last {
+            return Err(Error::TimeNotIncreasing {
+                t,
+                previous: self.t_last,
+            });
+        }
         self.reference
             .eval_into(t, &mut self.q_ref, &mut self.qd_ref, &mut self.qdd_ref)?;
         // The applied force first, and checked: finite inputs can still
@@ -359,6 +379,7 @@ impl ClosedLoop {
         tau.copy_from_slice(&self.held_tau);
         applied.copy_from_slice(&self.applied_new);
         self.step_index = k + 1;
+        self.t_last = t;
         Ok(())
     }
 }

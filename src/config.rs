@@ -7,7 +7,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::control::{ItsmcParams, PpItsmcParams};
-use crate::error::{check_vector, rule, Error, Result};
+use crate::error::{check_vector, qualify, rule, Error, Result};
 use crate::plant::EffectsConfig;
 use crate::trajectory::PaperPath;
 
@@ -83,11 +83,10 @@ pub struct ExperimentConfig {
 impl ExperimentConfig {
     /// Parses and validates TOML text for an arm of `n` joints.
     pub fn from_toml_str(text: &str, source_name: &str, n: usize) -> Result<Self> {
-        let cfg: ExperimentConfig = toml::from_str(text).map_err(|e| Error::Toml {
-            source_name: source_name.to_string(),
-            message: e.to_string(),
-        })?;
-        cfg.validate(n)?;
+        let cfg: ExperimentConfig =
+            toml::from_str(text).map_err(|e| Error::toml(&e, text, source_name))?;
+        cfg.check(n)
+            .map_err(|(key, e)| e.in_file(text, source_name, &key))?;
         Ok(cfg)
     }
 
@@ -103,23 +102,48 @@ impl ExperimentConfig {
 
     /// Checks every table.
     pub fn validate(&self, n: usize) -> Result<()> {
-        rule::positive("run.duration", self.run.duration)?;
-        rule::positive("run.dt", self.run.dt)?;
-        rule::non_negative("run.transient", self.run.transient)?;
+        self.check(n).map_err(|(_, e)| e)
+    }
+
+    /// [`Self::validate`], with the full TOML key of the offending value
+    /// (e.g. `pp_itsmc.psi0[1]`) beside the error, to place it in a file.
+    fn check(&self, n: usize) -> std::result::Result<(), (String, Error)> {
+        // Names are already full keys (`run.dt`, `plant.friction_scale`) or
+        // relative to a table (`psi0[1]` in `[pp_itsmc]`).
+        let at = |table: &'static str| {
+            move |e: Error| {
+                let name = e.param_name().unwrap_or_default();
+                let key = match table {
+                    "plant" if name.starts_with("friction.") => {
+                        qualify("plant.friction_model", &name["friction.".len()..])
+                    }
+                    "plant" if name.starts_with("disturbance.") => {
+                        qualify("plant.disturbance_model", &name["disturbance.".len()..])
+                    }
+                    "itsmc" | "pp_itsmc" => qualify(table, name),
+                    _ => name.to_string(),
+                };
+                (key, e)
+            }
+        };
+        let run = at("run");
+        rule::positive("run.duration", self.run.duration).map_err(run)?;
+        rule::positive("run.dt", self.run.dt).map_err(run)?;
+        rule::non_negative("run.transient", self.run.transient).map_err(run)?;
         if self.run.dt > self.run.duration {
-            return Err(Error::invalid(
+            return Err(run(Error::invalid(
                 "run.dt",
                 self.run.dt,
                 "must not exceed run.duration",
-            ));
+            )));
         }
-        check_vector("run.q0_offset", &self.run.q0_offset, n)?;
-        check_vector("run.qd0", &self.run.qd0, n)?;
-        rule::positive("model.mass_scale", self.model.mass_scale)?;
-        crate::plant::PlantEffects::new(self.plant.clone(), n)?;
-        self.path.validate()?;
-        self.itsmc.validate()?;
-        self.pp_itsmc.validate(n)?;
+        check_vector("run.q0_offset", &self.run.q0_offset, n).map_err(run)?;
+        check_vector("run.qd0", &self.run.qd0, n).map_err(run)?;
+        rule::positive("model.mass_scale", self.model.mass_scale).map_err(at("model"))?;
+        crate::plant::PlantEffects::new(self.plant.clone(), n).map_err(at("plant"))?;
+        self.path.validate().map_err(at("path"))?;
+        self.itsmc.validate().map_err(at("itsmc"))?;
+        self.pp_itsmc.validate(n).map_err(at("pp_itsmc"))?;
         for i in 0..n {
             let e0 = self.run.q0_offset[i];
             let (lo, hi) = (
@@ -127,11 +151,11 @@ impl ExperimentConfig {
                 self.pp_itsmc.delta_u * self.pp_itsmc.psi0[i],
             );
             if !(e0 > lo && e0 < hi) {
-                return Err(Error::invalid(
+                return Err(run(Error::invalid(
                     &format!("run.q0_offset[{i}]"),
                     e0,
                     &format!("the initial error must lie strictly inside (-delta_l psi0, delta_u psi0) = ({lo}, {hi})"),
-                ));
+                )));
             }
         }
         Ok(())

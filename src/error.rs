@@ -129,12 +129,91 @@ pub enum Error {
     /// The model is not of the structure a function needs.
     #[error("model structure: {0}")]
     Structure(String),
+
+    /// An error in a value read from a file (a parameter the file sets, or
+    /// leaves at its default, broke a rule): the file, the line of the key
+    /// when the file sets it, and the key's full TOML path.
+    #[error("{source_name}{}: {inner}", fmt_place(*line, key))]
+    InFile {
+        /// File path, or `<string>`.
+        source_name: String,
+        /// 1-based line of the offending value, if the file sets it.
+        line: Option<usize>,
+        /// Full TOML key, e.g. `pp_itsmc.psi0[1]`.
+        key: String,
+        /// The error itself.
+        inner: Box<Error>,
+    },
+}
+
+fn fmt_place(line: Option<usize>, key: &str) -> String {
+    match (line, key.is_empty()) {
+        (Some(l), false) => format!(", line {l} (key `{key}`)"),
+        (Some(l), true) => format!(", line {l}"),
+        (None, false) => format!(" (key `{key}`, not set in the file: its default)"),
+        (None, true) => String::new(),
+    }
 }
 
 /// The crate's result type.
 pub type Result<T> = std::result::Result<T, Error>;
 
 impl Error {
+    /// The name of the parameter or input an error is about, if it has one.
+    pub fn param_name(&self) -> Option<&str> {
+        match self {
+            Error::InvalidParameter { name, .. }
+            | Error::WrongLength { name, .. }
+            | Error::NonFinite { name, .. } => Some(name),
+            Error::InFile { key, .. } => Some(key),
+            _ => None,
+        }
+    }
+
+    /// The error under any [`Error::InFile`] context.
+    pub fn innermost(&self) -> &Error {
+        match self {
+            Error::InFile { inner, .. } => inner.innermost(),
+            e => e,
+        }
+    }
+
+    /// Places a validation error in the TOML document `text` read from
+    /// `source_name`: `key` is the full TOML path of the offending value
+    /// (e.g. `pp_itsmc.psi0[1]`, `links[0].mass`); the line is found when the
+    /// document sets that key (or an enclosing one). Errors that are already
+    /// placed, or that come from parsing (they carry their own line), are
+    /// returned unchanged.
+    pub fn in_file(self, text: &str, source_name: &str, key: &str) -> Error {
+        if matches!(
+            self,
+            Error::Toml { .. } | Error::Io { .. } | Error::InFile { .. }
+        ) {
+            return self;
+        }
+        Error::InFile {
+            source_name: source_name.to_string(),
+            line: locate_key(text, key),
+            key: key.to_string(),
+            inner: Box::new(self),
+        }
+    }
+
+    /// A TOML document that did not deserialize: the parser's message (with
+    /// the line, column and the offending line quoted) and, when the error
+    /// points at a value or a key of the document, that key's full path, so
+    /// that an "invalid type" deep in a multi-line array still names its key.
+    pub fn toml(e: &toml::de::Error, text: &str, source_name: &str) -> Error {
+        let mut message = e.to_string();
+        if let Some(key) = e.span().and_then(|s| key_at(text, s.start)) {
+            message = format!("{}\n(key `{key}`)", message.trim_end());
+        }
+        Error::Toml {
+            source_name: source_name.to_string(),
+            message,
+        }
+    }
+
     /// Shorthand for [`Error::InvalidParameter`].
     pub fn invalid(name: &str, value: impl std::fmt::Display, rule: &str) -> Self {
         Error::InvalidParameter {
@@ -143,6 +222,104 @@ impl Error {
             rule: rule.to_string(),
         }
     }
+}
+
+/// `prefix.name` for a parameter named `name` inside the TOML table `prefix`
+/// (just `name` when `prefix` is empty).
+pub fn qualify(prefix: &str, name: &str) -> String {
+    if prefix.is_empty() {
+        name.to_string()
+    } else if name.is_empty() {
+        prefix.to_string()
+    } else {
+        format!("{prefix}.{name}")
+    }
+}
+
+/// The 1-based line where the TOML document `text` sets `key`, a dotted path
+/// with `[i]` indices such as `links[1].inertia[3]` (an index past the end of
+/// an array the document sets gives the array's line). `None` if the document
+/// does not set the key (the value is a default) or does not parse.
+pub fn locate_key(text: &str, key: &str) -> Option<usize> {
+    use toml::de::{DeTable, DeValue};
+    let doc = DeTable::parse(text).ok()?;
+    let mut current: &DeValue<'_> = &DeValue::Table(doc.get_ref().clone());
+    let mut span: Option<std::ops::Range<usize>> = None;
+    'parts: for part in key.split('.') {
+        let (name, rest) = match part.find('[') {
+            Some(k) => (&part[..k], &part[k..]),
+            None => (part, ""),
+        };
+        if !name.is_empty() {
+            let DeValue::Table(t) = current else {
+                return None;
+            };
+            let v = t.get(name)?;
+            span = Some(v.span());
+            current = v.get_ref();
+        }
+        for idx in rest.split('[').filter(|x| !x.is_empty()) {
+            let Ok(i) = idx.trim_end_matches(']').parse::<usize>() else {
+                break 'parts;
+            };
+            match current {
+                DeValue::Array(a) if i < a.len() => {
+                    span = Some(a[i].span());
+                    current = a[i].get_ref();
+                }
+                _ => break 'parts,
+            }
+        }
+    }
+    let start = span?.start.min(text.len());
+    Some(text[..start].bytes().filter(|&b| b == b'\n').count() + 1)
+}
+
+/// The full key path (e.g. `pp_itsmc.psi0[1]`) of the innermost key or value
+/// of the TOML document `text` whose source span holds byte `pos`.
+pub fn key_at(text: &str, pos: usize) -> Option<String> {
+    use toml::de::{DeTable, DeValue};
+    fn visit(v: &DeValue<'_>, path: &str, pos: usize, best: &mut Option<(usize, String)>) {
+        fn consider(
+            span: std::ops::Range<usize>,
+            p: &str,
+            pos: usize,
+            best: &mut Option<(usize, String)>,
+        ) {
+            if span.start <= pos && pos < span.end.max(span.start + 1) {
+                let w = span.end - span.start;
+                if best.as_ref().is_none_or(|(bw, _)| w <= *bw) {
+                    *best = Some((w, p.to_string()));
+                }
+            }
+        }
+        match v {
+            DeValue::Table(t) => {
+                for (k, val) in t.iter() {
+                    let p = if path.is_empty() {
+                        k.get_ref().to_string()
+                    } else {
+                        format!("{path}.{}", k.get_ref())
+                    };
+                    consider(k.span(), &p, pos, best);
+                    consider(val.span(), &p, pos, best);
+                    visit(val.get_ref(), &p, pos, best);
+                }
+            }
+            DeValue::Array(a) => {
+                for (i, val) in a.iter().enumerate() {
+                    let p = format!("{path}[{i}]");
+                    consider(val.span(), &p, pos, best);
+                    visit(val.get_ref(), &p, pos, best);
+                }
+            }
+            _ => {}
+        }
+    }
+    let doc = DeTable::parse(text).ok()?;
+    let mut best = None;
+    visit(&DeValue::Table(doc.get_ref().clone()), "", pos, &mut best);
+    best.map(|(_, p)| p)
 }
 
 /// Checks that a slice has length `n`.

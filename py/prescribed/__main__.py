@@ -57,6 +57,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     p.add_argument("--out", default="results/bench.json", help="JSON output (default results/bench.json)")
     p.set_defaults(func=_bench)
 
+    from .sweep.cli import add_sweep_parser
+
+    add_sweep_parser(sub)
+
     args = parser.parse_args(argv)
     try:
         return args.func(args)

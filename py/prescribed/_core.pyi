@@ -343,8 +343,22 @@ class ExperimentConfig:
 class ClosedLoop:
     """One simulation's control loop: controller + reference + plant effects."""
 
-    def __new__(cls, controller: Itsmc | PpItsmc, reference: IkTrajectory, effects: PlantEffects) -> ClosedLoop:
-        """The controller is copied in with its current state."""
+    def __new__(
+        cls,
+        controller: Itsmc | PpItsmc,
+        reference: IkTrajectory,
+        effects: PlantEffects,
+        *,
+        noise_q: float = ...,
+        noise_qd: float = ...,
+        delay_steps: int = ...,
+        torque_limit: float | None = ...,
+        control_period: int = ...,
+        seed: int = ...,
+    ) -> ClosedLoop:
+        """The controller is copied in with its current state. Keywords: the
+        loop's sensing/actuation (noise std on q and q', delay in steps,
+        torque limit, control period in steps with zero-order hold, noise seed)."""
     def step(self, t: float, q: _Vector, qd: _Vector, tau_out: _F64Array, applied_out: _F64Array) -> None:
         """One step at `t`: torque into `tau_out`, -(f_r + tau_d) into `applied_out`."""
     def reference(self) -> _Triple:
@@ -357,11 +371,17 @@ class ClosedLoop:
     def signals_flat(self) -> _F64Array:
         """The latest signals as a flat array, in `signal_names` order."""
     def state(self) -> _F64Array:
-        """The controller's flat state."""
+        """The loop's flat state: the controller's, then step index, last time,
+        delay history and held torque."""
     def set_state(self, state: _Vector) -> None:
-        """Restores a controller state."""
+        """Restores a state returned by `state()`."""
     def reset(self) -> None:
-        """Back to the controller's initial state."""
+        """Back to the initial state (controller reset, no history)."""
+    @property
+    def delay_steps(self) -> int:
+        """Measurement delay in steps."""
+    def config_toml(self) -> str:
+        """The sensing/actuation configuration as TOML text."""
     @property
     def kind(self) -> _Kind:
         """`itsmc` or `pp_itsmc`."""
@@ -380,7 +400,7 @@ def instep_check_version(running: int) -> None:
 def instep_callback_address() -> int:
     """Address of the C control callback, for a ctypes function pointer."""
 
-def instep_layout(n: int) -> dict[str, Any]:
+def instep_layout(n: int, max_delay: int = 0) -> dict[str, Any]:
     """The userdata layout for `n` joints: total, magic, blocks, header."""
 
 def instep_install(loops: list[ClosedLoop], envelopes: list[PpItsmc], transient: float) -> int:

@@ -145,6 +145,14 @@ def run_batch(
             st = udv[active, hdr["status"]].astype(np.int64)
             warned = (b.warning[active, :, 0] > warn0[active]).any(axis=1)
             for j, i in enumerate(active):
+                if st[j] in (1, 3):
+                    # The controller's own ending (envelope exit, time going
+                    # backwards) came first: from then on it outputs zero
+                    # torque, so a MuJoCo failure or warning later in the same
+                    # chunk is a consequence. Without this the status of such
+                    # a run depended on the chunk size.
+                    status[i] = st[j]
+                    continue
                 if status[i] == 4:
                     continue
                 if warned[j]:

@@ -140,7 +140,8 @@ def run_episode(
         warn = warnings_raised(d)
         if warn or not (np.all(np.isfinite(qpos)) and np.all(np.isfinite(qvel))):
             status = STATUS_DIVERGED
-            message = f"MuJoCo warning(s) {warn} at t = {d.time:.6g} s" if warn else f"non-finite state at t = {d.time:.6g} s"
+            where = f"in the step from t = {t:.6g} s to {d.time:.6g} s"
+            message = f"MuJoCo warning(s) {warn} {where}" if warn else f"non-finite state {where}"
             break
     if bar is not None:
         bar.close()

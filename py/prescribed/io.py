@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import tempfile
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence, Union
@@ -35,6 +36,7 @@ __all__ = [
     "atomic_write_csv",
     "read_csv",
     "prepare_output_dir",
+    "stale_temp_files",
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -232,15 +234,33 @@ def read_csv(path: PathLike) -> dict[str, np.ndarray]:
     return {c: table[:, j].copy() for j, c in enumerate(cols)}
 
 
+#: Names of this module's temporary files: ``.<name>.<mkstemp's 8 random chars>.tmp``.
+_TEMP_NAME = re.compile(r"^\..+\.[A-Za-z0-9_]{8}\.tmp$")
+
+
+def stale_temp_files(path: PathLike) -> list[Path]:
+    """The temporary files an interrupted writer left in folder ``path``
+    (hidden: ``.<name>.<random>.tmp``; never a result file's name)."""
+    p = Path(path)
+    if not p.is_dir():
+        return []
+    return sorted(q for q in p.iterdir() if q.is_file() and _TEMP_NAME.match(q.name))
+
+
 def prepare_output_dir(path: PathLike, overwrite: bool = False) -> Path:
     """Create the output folder ``path`` (and its parents) and return it.
 
     If it already holds result files (top-level files matching
     :data:`RESULT_PATTERNS`: ``*.csv``, ``*.json``, ``*.png``, ``*.toml``,
     ``README.md``) and ``overwrite`` is false, raise
-    :class:`OutputExistsError`.  With ``overwrite=True`` nothing is deleted:
-    files are replaced one by one (atomically) as the run writes them, and
-    files the new run does not write stay as they were.
+    :class:`OutputExistsError` and touch nothing.  With ``overwrite=True``
+    no result is deleted: files are replaced one by one (atomically) as the
+    run writes them, and files the new run does not write stay as they were.
+
+    A folder that is accepted is cleared of the temporary files a killed run
+    left behind (:func:`stale_temp_files`; a run killed mid-write leaves its
+    hidden ``.<name>.<random>.tmp``, never a partial result). Two runs must
+    not write into one folder at the same time.
     """
     p = Path(path)
     if p.exists() and not p.is_dir():
@@ -256,4 +276,9 @@ def prepare_output_dir(path: PathLike, overwrite: bool = False) -> Path:
                 f"output folder {p} already holds results ({shown}); "
                 "pass --overwrite to replace them, or choose another folder"
             )
+    for q in stale_temp_files(p):
+        try:
+            q.unlink()
+        except FileNotFoundError:
+            pass
     return p

@@ -9,8 +9,8 @@
 //! metrics  online accumulators (see `online`)
 //! ```
 //!
-//! S = (2 + 6n) + 1 + 2n max_delay + n: the larger controller's state
-//! (PP-ITSMC), the step index, the delay ring and the held torque
+//! S = (2 + 6n) + 2 + 2n max_delay + n: the larger controller's state
+//! (PP-ITSMC), the step index and last time, the delay ring and the held torque
 //! ([`crate::closed_loop::ClosedLoop::state_len`]), so ITSMC and PP-ITSMC
 //! simulations share one model layout in a batch.
 
@@ -85,7 +85,7 @@ pub struct Layout {
 impl Layout {
     /// The layout for `n` joints and measurement delays up to `max_delay` steps.
     pub fn new(n: usize, max_delay: usize) -> Self {
-        let state_len = (2 + 6 * n) + 1 + 2 * n * max_delay + n;
+        let state_len = (2 + 6 * n) + 2 + 2 * n * max_delay + n;
         let signals_len = 10 * n;
         let state = slot::HEADER;
         let previous = state + state_len;

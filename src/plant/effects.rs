@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use super::disturbance::Disturbance;
 use super::friction::Friction;
-use crate::error::{rule, Result};
+use crate::error::{rule, Error, Result};
 
 /// The TOML form; absent models default to the paper's.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -65,6 +65,13 @@ pub struct PlantEffects {
 impl PlantEffects {
     /// Validates `config` for `n` joints.
     pub fn new(config: EffectsConfig, n: usize) -> Result<Self> {
+        if n == 0 {
+            return Err(Error::invalid(
+                "dof",
+                n,
+                "must be >= 1 (the number of joints)",
+            ));
+        }
         rule::non_negative("plant.friction_scale", config.friction_scale)?;
         rule::non_negative("plant.disturbance_scale", config.disturbance_scale)?;
         rule::non_negative("plant.frequency_scale", config.frequency_scale)?;

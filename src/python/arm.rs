@@ -2,11 +2,11 @@
 
 use std::sync::Arc;
 
-use numpy::{PyArray1, PyArray2};
+use numpy::{PyArray1, PyArray2, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 
 use super::arrays::{read_into, rows_to_py, vec_to_py};
-use super::errors::IntoPy;
+use super::errors::{input_error, IntoPy};
 use crate::model::SerialChain;
 
 /// A serial arm of revolute joints: the controllers' nominal model.
@@ -22,6 +22,17 @@ impl Arm {
         read_into(name, obj, &mut v)?;
         crate::error::check_finite(name, &v).py_err(obj.py())?;
         Ok(v)
+    }
+}
+
+/// Refuses a non-finite result (finite but huge inputs can overflow).
+fn result(what: &str, v: &[f64]) -> PyResult<()> {
+    match v.iter().position(|x| !x.is_finite()) {
+        Some(i) => Err(input_error(format!(
+            "`{what}` result is not finite (element {i} = {}): the inputs are too large",
+            v[i]
+        ))),
+        None => Ok(()),
     }
 }
 
@@ -57,7 +68,8 @@ impl Arm {
     }
 
     /// The same arm with every link's mass and inertia times `scale`.
-    fn scaled(&self, py: Python<'_>, scale: f64) -> PyResult<Self> {
+    fn scaled(&self, py: Python<'_>, scale: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let scale = super::arrays::number("scale", scale)?;
         Ok(Arm {
             chain: Arc::new(self.chain.scaled(scale).py_err(py)?),
         })
@@ -81,25 +93,40 @@ impl Arm {
         let n = self.chain.dof();
         let m = self.chain.mass_matrix(&qv);
         let data: Vec<f64> = (0..n * n).map(|k| m[(k / n, k % n)]).collect();
+        result("mass_matrix", &data)?;
         rows_to_py(q.py(), data, n, n)
     }
 
     /// C(q, qd) qd + g(q), (n,).
-    fn bias<'py>(&self, q: &Bound<'py, PyAny>, qd: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    fn bias<'py>(
+        &self,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let (qv, qdv) = (self.vector("q", q)?, self.vector("qd", qd)?);
-        Ok(vec_to_py(q.py(), &self.chain.bias(&qv, &qdv)))
+        let v = self.chain.bias(&qv, &qdv);
+        result("bias", &v)?;
+        Ok(vec_to_py(q.py(), &v))
     }
 
     /// C(q, qd) qd, (n,).
-    fn coriolis<'py>(&self, q: &Bound<'py, PyAny>, qd: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    fn coriolis<'py>(
+        &self,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let (qv, qdv) = (self.vector("q", q)?, self.vector("qd", qd)?);
-        Ok(vec_to_py(q.py(), &self.chain.coriolis(&qv, &qdv)))
+        let v = self.chain.coriolis(&qv, &qdv);
+        result("coriolis", &v)?;
+        Ok(vec_to_py(q.py(), &v))
     }
 
     /// g(q), (n,).
     fn gravity<'py>(&self, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let qv = self.vector("q", q)?;
-        Ok(vec_to_py(q.py(), &self.chain.gravity_torque(&qv)))
+        let v = self.chain.gravity_torque(&qv);
+        result("gravity", &v)?;
+        Ok(vec_to_py(q.py(), &v))
     }
 
     /// M(q) qdd + C(q, qd) qd + g(q), (n,), by recursive Newton-Euler.
@@ -109,37 +136,76 @@ impl Arm {
         qd: &Bound<'py, PyAny>,
         qdd: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let (qv, qdv, qddv) = (self.vector("q", q)?, self.vector("qd", qd)?, self.vector("qdd", qdd)?);
-        Ok(vec_to_py(q.py(), &self.chain.inverse_dynamics(&qv, &qdv, &qddv)))
+        let (qv, qdv, qddv) = (
+            self.vector("q", q)?,
+            self.vector("qd", qd)?,
+            self.vector("qdd", qdd)?,
+        );
+        let v = self.chain.inverse_dynamics(&qv, &qdv, &qddv);
+        result("inverse_dynamics", &v)?;
+        Ok(vec_to_py(q.py(), &v))
     }
 
     /// End-effector position, (3,), metres.
     fn end_effector<'py>(&self, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let qv = self.vector("q", q)?;
         let p = self.chain.end_effector(&qv);
+        result("end_effector", p.as_slice())?;
         Ok(vec_to_py(q.py(), p.as_slice()))
     }
 
     /// End-effector positions for many configurations, (N, n) -> (N, 3).
-    fn end_effector_many<'py>(&self, qs: numpy::PyReadonlyArray2<'py, f64>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    fn end_effector_many<'py>(
+        &self,
+        qs: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let py = qs.py();
-        let a = qs.as_array();
         let n = self.chain.dof();
-        if a.ncols() != n {
-            return Err(super::errors::input_error(format!(
-                "`qs` must have shape (N, {n}), got {:?}",
-                a.shape()
+        let arr = qs.cast::<PyArray2<f64>>().map_err(|_| {
+            let what = match qs.cast::<PyUntypedArray>() {
+                Ok(a) => format!("an array of dtype {} and shape {:?}", a.dtype(), a.shape()),
+                Err(_) => qs
+                    .get_type()
+                    .name()
+                    .map(|n| n.to_string())
+                    .unwrap_or_else(|_| "?".into()),
+            };
+            input_error(format!(
+                "`qs` must be a float64 array of shape (N, {n}), got {what}"
+            ))
+        })?;
+        let shape = arr.shape().to_vec();
+        if shape[1] != n {
+            return Err(input_error(format!(
+                "`qs` must have shape (N, {n}), got {shape:?}"
             )));
         }
-        let mut out = Vec::with_capacity(a.nrows() * 3);
+        let rows = shape[0];
+        let strides = arr.strides().to_vec();
+        let base = arr.data() as *const u8;
+        let mut out = Vec::with_capacity(rows * 3);
         let mut q = vec![0.0; n];
-        for row in a.rows() {
-            for (k, x) in row.iter().enumerate() {
-                q[k] = *x;
+        for r in 0..rows {
+            for (k, x) in q.iter_mut().enumerate() {
+                // SAFETY: r < rows, k < n, strides from numpy for this array;
+                // unaligned reads (numpy allows misaligned arrays).
+                *x = unsafe {
+                    std::ptr::read_unaligned(
+                        base.offset(strides[0] * r as isize + strides[1] * k as isize)
+                            as *const f64,
+                    )
+                };
+            }
+            if let Some(k) = q.iter().position(|x| !x.is_finite()) {
+                return Err(input_error(format!(
+                    "`qs` is not finite: row {r}, column {k} = {}",
+                    q[k]
+                )));
             }
             out.extend_from_slice(self.chain.end_effector(&q).as_slice());
         }
-        rows_to_py(py, out, a.nrows(), 3)
+        result("end_effector_many", &out)?;
+        rows_to_py(py, out, rows, 3)
     }
 
     /// Position Jacobian of the end effector, (3, n).
@@ -148,16 +214,27 @@ impl Arm {
         let n = self.chain.dof();
         let j = self.chain.jacobian(&qv);
         let data: Vec<f64> = (0..3 * n).map(|k| j[(k / n, k % n)]).collect();
+        result("jacobian", &data)?;
         rows_to_py(q.py(), data, 3, n)
     }
 
     /// J'(q, qd) qd, (3,).
-    fn jdot_qdot<'py>(&self, q: &Bound<'py, PyAny>, qd: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    fn jdot_qdot<'py>(
+        &self,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let (qv, qdv) = (self.vector("q", q)?, self.vector("qd", qd)?);
-        Ok(vec_to_py(q.py(), self.chain.jdot_qdot(&qv, &qdv).as_slice()))
+        let v = self.chain.jdot_qdot(&qv, &qdv);
+        result("jdot_qdot", v.as_slice())?;
+        Ok(vec_to_py(q.py(), v.as_slice()))
     }
 
     fn __repr__(&self) -> String {
-        format!("Arm(name={:?}, dof={})", self.chain.name(), self.chain.dof())
+        format!(
+            "Arm(name={:?}, dof={})",
+            self.chain.name(),
+            self.chain.dof()
+        )
     }
 }

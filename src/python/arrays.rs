@@ -7,7 +7,9 @@
 //! held and no Rust borrow of them is alive, which skips rust-numpy's borrow
 //! tracking (about 0.16 us per call on this project's hot loop).
 
-use numpy::{PyArray1, PyArray2, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods};
+use numpy::{
+    PyArray1, PyArray2, PyArrayDescrMethods, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods,
+};
 use pyo3::prelude::*;
 use pyo3::types::{PyFloat, PyList, PyTuple};
 
@@ -33,8 +35,10 @@ pub(crate) fn read_into(name: &str, obj: &Bound<'_, PyAny>, buf: &mut [f64]) -> 
         let stride = arr.strides()[0];
         let base = arr.data() as *const u8;
         for (i, b) in buf.iter_mut().enumerate() {
-            // SAFETY: i < len and the stride comes from numpy for this array.
-            *b = unsafe { *(base.offset(stride * i as isize) as *const f64) };
+            // SAFETY: i < len and the stride comes from numpy for this array;
+            // unaligned reads, since numpy allows misaligned float64 arrays.
+            *b =
+                unsafe { std::ptr::read_unaligned(base.offset(stride * i as isize) as *const f64) };
         }
         return Ok(());
     }
@@ -69,27 +73,85 @@ pub(crate) fn read_into(name: &str, obj: &Bound<'_, PyAny>, buf: &mut [f64]) -> 
     )))
 }
 
-/// A Python int or float (not a bool) as f64.
+/// A Python int or float, or a numpy integer or floating scalar, as f64.
+/// Bools (Python's and numpy's), complex numbers, strings and everything
+/// else are refused; so are ints too large for a float.
 pub(crate) fn number(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<f64> {
-    if obj.is_instance_of::<pyo3::types::PyBool>() {
-        return Err(input_error(format!("`{name}` must be a number, got bool")));
-    }
     if let Ok(f) = obj.cast::<PyFloat>() {
         return Ok(f.value());
     }
-    if obj.is_instance_of::<pyo3::types::PyInt>() {
-        return obj.extract::<f64>();
+    if obj.is_instance_of::<pyo3::types::PyBool>() {
+        return Err(input_error(format!(
+            "`{name}` must be a number, got bool {}",
+            repr(obj)
+        )));
     }
-    // numpy scalars
-    if let Ok(f) = obj.call_method0("__float__") {
-        if obj.hasattr("dtype")? {
-            return f.extract::<f64>();
+    if obj.is_instance_of::<pyo3::types::PyInt>() {
+        return obj.extract::<f64>().map_err(|_| {
+            input_error(format!(
+                "`{name}` = {} is too large for a float64",
+                repr(obj)
+            ))
+        });
+    }
+    // numpy scalars: integer or floating kinds only.
+    if let Ok(kind) = obj
+        .getattr("dtype")
+        .and_then(|d| d.getattr("kind"))
+        .and_then(|k| k.extract::<String>())
+    {
+        if matches!(kind.as_str(), "f" | "i" | "u") {
+            if let Ok(x) = obj
+                .call_method0("__float__")
+                .and_then(|f| f.extract::<f64>())
+            {
+                return Ok(x);
+            }
         }
+        return Err(input_error(format!(
+            "`{name}` must be a real number, got {} {}",
+            describe(obj),
+            repr(obj)
+        )));
     }
     Err(input_error(format!(
         "`{name}` must be a number, got {}",
         describe(obj)
     )))
+}
+
+/// A short repr of an object for messages.
+pub(crate) fn repr(obj: &Bound<'_, PyAny>) -> String {
+    let r = obj
+        .repr()
+        .map(|r| r.to_string())
+        .unwrap_or_else(|_| "?".into());
+    if r.chars().count() > 60 {
+        let cut: String = r.chars().take(57).collect();
+        format!("{cut}...")
+    } else {
+        r
+    }
+}
+
+/// A scalar input that must be a finite number (e.g. the time `t`).
+pub(crate) fn finite_number(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<f64> {
+    let x = number(name, obj)?;
+    if !x.is_finite() {
+        return Err(input_error(format!("`{name}` must be finite, got {x}")));
+    }
+    Ok(x)
+}
+
+/// Refuses a vector with a NaN or an infinity, naming the first one.
+pub(crate) fn check_finite(name: &str, v: &[f64]) -> PyResult<()> {
+    match v.iter().position(|x| !x.is_finite()) {
+        Some(i) => Err(input_error(format!(
+            "`{name}` is not finite: element {i} = {}",
+            v[i]
+        ))),
+        None => Ok(()),
+    }
 }
 
 /// Reads a vector of a length known only from the object.
@@ -102,13 +164,13 @@ pub(crate) fn read_vec(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>>
             )));
         }
         arr.len()
+    } else if obj.is_instance_of::<PyList>() || obj.is_instance_of::<PyTuple>() {
+        obj.len()?
     } else {
-        obj.len().map_err(|_| {
-            input_error(format!(
-                "`{name}` must be a 1-D float64 array or a sequence of numbers, got {}",
-                describe(obj)
-            ))
-        })?
+        return Err(input_error(format!(
+            "`{name}` must be a 1-D float64 array or a list of numbers, got {}",
+            describe(obj)
+        )));
     };
     let mut v = vec![0.0; n];
     read_into(name, obj, &mut v)?;
@@ -151,9 +213,30 @@ pub(crate) fn with_out<R>(
     if !writeable {
         return Err(input_error(format!("output `{name}` is read-only")));
     }
+    if flags & numpy::npyffi::flags::NPY_ARRAY_ALIGNED == 0 {
+        return Err(input_error(format!(
+            "output `{name}` is not aligned for float64 (a misaligned buffer would need a silent copy)"
+        )));
+    }
     // SAFETY: contiguous, writeable, length n, GIL held, no other Rust borrow.
     let slice = unsafe { std::slice::from_raw_parts_mut(arr.data(), n) };
     f(slice)
+}
+
+/// Whether two output arrays share memory (both must be C-contiguous for
+/// [`with_out`], so their extents are `len * itemsize` bytes from the data
+/// pointer). Two outputs in one buffer would be two `&mut` to one memory.
+pub(crate) fn overlap(a: &Bound<'_, PyAny>, b: &Bound<'_, PyAny>) -> bool {
+    let extent = |o: &Bound<'_, PyAny>| -> Option<(usize, usize)> {
+        let arr = o.cast::<PyUntypedArray>().ok()?;
+        // SAFETY: reading the data pointer field of a live array object.
+        let p = unsafe { (*arr.as_array_ptr()).fields.data } as usize;
+        Some((p, p + arr.len() * arr.dtype().itemsize()))
+    };
+    match (extent(a), extent(b)) {
+        (Some((a0, a1)), Some((b0, b1))) => a.is(b) || (a0 < b1 && b0 < a1),
+        _ => false,
+    }
 }
 
 /// A new 1-D array.

@@ -8,10 +8,12 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use super::arm::Arm;
-use super::arrays::{read_into, read_vec, rows_to_py, vec_to_py, with_out};
+use super::arrays::{check_finite, number, read_into, read_vec, rows_to_py, vec_to_py, with_out};
 use super::errors::{parameter_error, BuildErr, IntoPy};
 use super::kwargs::merge;
-use crate::control::{AnyController, Controller, ControllerFile, Itsmc, ItsmcParams, PpItsmc, PpItsmcParams};
+use crate::control::{
+    AnyController, Controller, ControllerFile, Itsmc, ItsmcParams, PpItsmc, PpItsmcParams,
+};
 
 /// Per-call scratch for the six inputs, so a call allocates nothing.
 #[derive(Clone, Default)]
@@ -53,12 +55,23 @@ impl Inputs {
     }
 
     fn step(&mut self, c: &mut dyn Controller, t: f64) -> crate::Result<()> {
-        c.torque_into(t, &self.q, &self.qd, &self.q_ref, &self.qd_ref, &self.qdd_ref, &mut self.tau)
+        c.torque_into(
+            t,
+            &self.q,
+            &self.qd,
+            &self.q_ref,
+            &self.qd_ref,
+            &self.qdd_ref,
+            &mut self.tau,
+        )
     }
 }
 
 /// The signals as a dict of arrays, one per block.
-pub(crate) fn signals_dict<'py>(py: Python<'py>, c: &dyn Controller) -> PyResult<Bound<'py, PyDict>> {
+pub(crate) fn signals_dict<'py>(
+    py: Python<'py>,
+    c: &dyn Controller,
+) -> PyResult<Bound<'py, PyDict>> {
     let n = c.dof();
     let blocks = c.signal_blocks();
     let mut flat = vec![0.0; blocks.len() * n];
@@ -76,13 +89,32 @@ fn params_dict<'py, T: serde::Serialize>(py: Python<'py>, p: &T) -> PyResult<Bou
     tomllib.call_method1("loads", (text,))
 }
 
+/// A controller's parameters read from a TOML file, with what is needed to
+/// place a later validation error in the file.
+struct FromFile<T> {
+    params: T,
+    text: String,
+    name: String,
+    /// `itsmc` / `pp_itsmc`, or empty for a file of top-level keys.
+    table: &'static str,
+}
+
+impl<T> FromFile<T> {
+    /// A validation error placed in the file (line and full key).
+    fn place(&self, e: crate::Error) -> crate::Error {
+        let key = crate::error::qualify(self.table, e.param_name().unwrap_or_default());
+        e.in_file(&self.text, &self.name, &key)
+    }
+}
+
 /// Reads `[table]` of a TOML file, or the whole file if it has neither an
 /// `[itsmc]` nor a `[pp_itsmc]` table.
 fn read_params<T: serde::de::DeserializeOwned>(
     py: Python<'_>,
     path: &PathBuf,
+    table: &'static str,
     pick: impl Fn(ControllerFile) -> Option<T>,
-) -> PyResult<T> {
+) -> PyResult<FromFile<T>> {
     let name = path.display().to_string();
     let text = std::fs::read_to_string(path)
         .map_err(|e| crate::Error::Io {
@@ -94,16 +126,29 @@ fn read_params<T: serde::de::DeserializeOwned>(
         .parse::<toml::Table>()
         .map(|t| t.contains_key("itsmc") || t.contains_key("pp_itsmc"))
         .unwrap_or(false);
-    let toml_err = |e: toml::de::Error| crate::Error::Toml {
-        source_name: name.clone(),
-        message: e.to_string(),
-    };
-    if has_tables {
+    let toml_err = |e: toml::de::Error| crate::Error::toml(&e, &text, &name);
+    let (params, table) = if has_tables {
         let file = ControllerFile::from_toml_str(&text, &name).py_err(py)?;
-        pick(file).ok_or_else(|| parameter_error(format!("{name}: no table for this controller")))
+        let other = if table == "itsmc" {
+            "pp_itsmc"
+        } else {
+            "itsmc"
+        };
+        let p = pick(file).ok_or_else(|| {
+            parameter_error(format!(
+                "{name}: no [{table}] table for this controller (the file has [{other}])"
+            ))
+        })?;
+        (p, table)
     } else {
-        toml::from_str::<T>(&text).map_err(toml_err).py_err(py)
-    }
+        (toml::from_str::<T>(&text).map_err(toml_err).py_err(py)?, "")
+    };
+    Ok(FromFile {
+        params,
+        text,
+        name,
+        table,
+    })
 }
 
 macro_rules! controller_methods {
@@ -115,13 +160,14 @@ macro_rules! controller_methods {
             fn torque<'py>(
                 &mut self,
                 py: Python<'py>,
-                t: f64,
+                t: &Bound<'py, PyAny>,
                 q: &Bound<'py, PyAny>,
                 qd: &Bound<'py, PyAny>,
                 q_ref: &Bound<'py, PyAny>,
                 qd_ref: &Bound<'py, PyAny>,
                 qdd_ref: &Bound<'py, PyAny>,
             ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+                let t = number("t", t)?;
                 self.io.read(q, qd, q_ref, qd_ref, qdd_ref)?;
                 self.io.step(&mut self.inner, t).py_err(py)?;
                 Ok(vec_to_py(py, &self.io.tau))
@@ -132,7 +178,7 @@ macro_rules! controller_methods {
             fn torque_into(
                 &mut self,
                 py: Python<'_>,
-                t: f64,
+                t: &Bound<'_, PyAny>,
                 q: &Bound<'_, PyAny>,
                 qd: &Bound<'_, PyAny>,
                 q_ref: &Bound<'_, PyAny>,
@@ -141,6 +187,7 @@ macro_rules! controller_methods {
                 out: &Bound<'_, PyAny>,
             ) -> PyResult<()> {
                 let n = self.inner.dof();
+                let t = number("t", t)?;
                 self.io.read(q, qd, q_ref, qd_ref, qdd_ref)?;
                 with_out("out", out, n, |o| {
                     self.io.step(&mut self.inner, t).py_err(py)?;
@@ -261,7 +308,11 @@ impl PyItsmc {
     /// override Table I.
     #[new]
     #[pyo3(signature = (arm, **kwargs))]
-    fn new(py: Python<'_>, arm: PyRef<'_, Arm>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+    fn new(
+        py: Python<'_>,
+        arm: PyRef<'_, Arm>,
+        kwargs: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
         let params = merge(&ItsmcParams::default(), kwargs, "Itsmc")?;
         Self::build(py, &arm, params)
     }
@@ -270,9 +321,12 @@ impl PyItsmc {
     #[staticmethod]
     #[pyo3(signature = (path, arm = None))]
     fn from_toml(py: Python<'_>, path: PathBuf, arm: Option<PyRef<'_, Arm>>) -> PyResult<Self> {
-        let params = read_params(py, &path, |f| f.itsmc)?;
+        let file = read_params(py, &path, "itsmc", |f| f.itsmc)?;
         let arm = arm.map(|a| a.clone()).unwrap_or_else(Arm::default_arm);
-        Self::build(py, &arm, params)
+        let inner = Itsmc::new(arm.chain.clone(), file.params.clone())
+            .map_err(|e| file.place(e))
+            .param_err(py)?;
+        Ok(Self::wrap(inner))
     }
 }
 
@@ -283,7 +337,11 @@ impl PyPpItsmc {
     /// alpha40, phi0` override Table I.
     #[new]
     #[pyo3(signature = (arm, **kwargs))]
-    fn new(py: Python<'_>, arm: PyRef<'_, Arm>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+    fn new(
+        py: Python<'_>,
+        arm: PyRef<'_, Arm>,
+        kwargs: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
         let params = merge(&PpItsmcParams::default(), kwargs, "PpItsmc")?;
         Self::build(py, &arm, params)
     }
@@ -292,9 +350,12 @@ impl PyPpItsmc {
     #[staticmethod]
     #[pyo3(signature = (path, arm = None))]
     fn from_toml(py: Python<'_>, path: PathBuf, arm: Option<PyRef<'_, Arm>>) -> PyResult<Self> {
-        let params = read_params(py, &path, |f| f.pp_itsmc)?;
+        let file = read_params(py, &path, "pp_itsmc", |f| f.pp_itsmc)?;
         let arm = arm.map(|a| a.clone()).unwrap_or_else(Arm::default_arm);
-        Self::build(py, &arm, params)
+        let inner = PpItsmc::new(arm.chain.clone(), file.params.clone())
+            .map_err(|e| file.place(e))
+            .param_err(py)?;
+        Ok(Self::wrap(inner))
     }
 
     /// The super-twisting gain condition: dict with lhs, rhs, holds, message.
@@ -309,8 +370,13 @@ impl PyPpItsmc {
     }
 
     /// psi_i(t) for every time in `times`, (N, n) (eq. 13).
-    fn psi<'py>(&self, py: Python<'py>, times: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    fn psi<'py>(
+        &self,
+        py: Python<'py>,
+        times: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let ts = read_vec("times", times)?;
+        check_finite("times", &ts)?;
         let n = self.inner.dof();
         let mut out = Vec::with_capacity(ts.len() * n);
         for &t in &ts {
@@ -318,6 +384,7 @@ impl PyPpItsmc {
                 out.push(self.inner.performance(i).eval(t).psi);
             }
         }
+        check_finite("psi(times) (a time too far before 0 overflows)", &out)?;
         rows_to_py(py, out, ts.len(), n)
     }
 }

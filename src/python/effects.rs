@@ -4,8 +4,8 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use super::arrays::{read_into, vec_to_py, with_out};
-use super::errors::BuildErr;
+use super::arrays::{check_finite, finite_number, read_into, vec_to_py, with_out};
+use super::errors::{parameter_error, BuildErr};
 use super::kwargs::merge;
 use crate::plant::{EffectsConfig, PlantEffects};
 
@@ -21,6 +21,24 @@ pub struct PyPlantEffects {
 }
 
 impl PyPlantEffects {
+    /// Reads and checks (t, q, qd), then the applied force into `out`:
+    /// finite inputs, and a finite result (a huge qd can overflow).
+    fn compute(
+        &mut self,
+        t: &Bound<'_, PyAny>,
+        q: &Bound<'_, PyAny>,
+        qd: &Bound<'_, PyAny>,
+        out: &mut [f64],
+    ) -> PyResult<()> {
+        let t = finite_number("t", t)?;
+        read_into("q", q, &mut self.q)?;
+        read_into("qd", qd, &mut self.qd)?;
+        check_finite("q", &self.q)?;
+        check_finite("qd", &self.qd)?;
+        self.inner.applied_into(t, &self.q, &self.qd, out);
+        check_finite("applied force (inputs too large)", out)
+    }
+
     pub(crate) fn from_config(py: Python<'_>, cfg: EffectsConfig, dof: usize) -> PyResult<Self> {
         Ok(PyPlantEffects {
             inner: PlantEffects::new(cfg, dof).param_err(py)?,
@@ -33,8 +51,28 @@ impl PyPlantEffects {
 #[pymethods]
 impl PyPlantEffects {
     #[new]
-    #[pyo3(signature = (dof = 3, **kwargs))]
-    fn new(py: Python<'_>, dof: usize, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+    #[pyo3(signature = (dof = None, **kwargs))]
+    fn new(
+        py: Python<'_>,
+        dof: Option<&Bound<'_, PyAny>>,
+        kwargs: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        let dof = match dof {
+            None => 3,
+            Some(d) => {
+                // An int (or a numpy integer, through __index__), not a bool.
+                let ok = !d.is_instance_of::<pyo3::types::PyBool>();
+                match d.extract::<i64>() {
+                    Ok(k) if ok && (1..=1024).contains(&k) => k as usize,
+                    _ => {
+                        return Err(parameter_error(format!(
+                            "invalid parameter `dof` = {}: must be an integer in [1, 1024] (the number of joints)",
+                            super::arrays::repr(d)
+                        )))
+                    }
+                }
+            }
+        };
         let cfg = merge(&EffectsConfig::default(), kwargs, "PlantEffects")?;
         Self::from_config(py, cfg, dof)
     }
@@ -49,49 +87,69 @@ impl PyPlantEffects {
     fn applied<'py>(
         &mut self,
         py: Python<'py>,
-        t: f64,
+        t: &Bound<'py, PyAny>,
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        read_into("q", q, &mut self.q)?;
-        read_into("qd", qd, &mut self.qd)?;
         let mut out = vec![0.0; self.inner.dof()];
-        self.inner.applied_into(t, &self.q, &self.qd, &mut out);
+        self.compute(t, q, qd, &mut out)?;
         Ok(vec_to_py(py, &out))
     }
 
     /// The applied force written into `out` (e.g. MuJoCo's `d.qfrc_applied`).
+    /// On error `out` is left as it was.
     fn applied_into(
         &mut self,
-        t: f64,
+        t: &Bound<'_, PyAny>,
         q: &Bound<'_, PyAny>,
         qd: &Bound<'_, PyAny>,
         out: &Bound<'_, PyAny>,
     ) -> PyResult<()> {
-        read_into("q", q, &mut self.q)?;
-        read_into("qd", qd, &mut self.qd)?;
         let n = self.inner.dof();
+        let mut buf = [0.0; 8];
+        let mut heap;
+        let scratch: &mut [f64] = if n <= buf.len() {
+            &mut buf[..n]
+        } else {
+            heap = vec![0.0; n];
+            &mut heap
+        };
         with_out("out", out, n, |o| {
-            self.inner.applied_into(t, &self.q, &self.qd, o);
+            self.compute(t, q, qd, scratch)?;
+            o.copy_from_slice(scratch);
             Ok(())
         })
     }
 
     /// The friction torque f_r(qd) as injected, (n,).
-    fn friction<'py>(&mut self, py: Python<'py>, qd: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    fn friction<'py>(
+        &mut self,
+        py: Python<'py>,
+        qd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         read_into("qd", qd, &mut self.qd)?;
+        check_finite("qd", &self.qd)?;
         let v: Vec<f64> = (0..self.inner.dof())
             .map(|i| self.inner.friction_torque(i, self.qd[i]))
             .collect();
+        check_finite("friction torque (qd too large)", &v)?;
         Ok(vec_to_py(py, &v))
     }
 
     /// The disturbance tau_d(t, q) as injected, (n,).
-    fn disturbance<'py>(&mut self, py: Python<'py>, t: f64, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    fn disturbance<'py>(
+        &mut self,
+        py: Python<'py>,
+        t: &Bound<'py, PyAny>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let t = finite_number("t", t)?;
         read_into("q", q, &mut self.q)?;
+        check_finite("q", &self.q)?;
         let v: Vec<f64> = (0..self.inner.dof())
             .map(|i| self.inner.disturbance_torque(i, t, self.q[i]))
             .collect();
+        check_finite("disturbance torque (t or q too large)", &v)?;
         Ok(vec_to_py(py, &v))
     }
 

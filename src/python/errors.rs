@@ -7,13 +7,48 @@ use pyo3::prelude::*;
 
 use crate::Error;
 
-create_exception!(prescribed, PrescribedError, PyValueError, "Base of every prescribed error (a ValueError).");
-create_exception!(prescribed, ParameterError, PrescribedError, "An invalid parameter, refused when the object is built.");
-create_exception!(prescribed, InputError, PrescribedError, "A bad array or value passed to a call (shape, dtype, NaN, ...).");
-create_exception!(prescribed, EnvelopeExitError, PrescribedError, "A tracking error reached the edge of psi(t); attributes joint, t, e, psi, v.");
-create_exception!(prescribed, TimeOrderError, PrescribedError, "A controller was called at a time not after its previous call.");
-create_exception!(prescribed, TrajectoryError, PrescribedError, "An unreachable or singular point of a reference trajectory.");
-create_exception!(prescribed, ConfigError, PrescribedError, "A configuration or model file that cannot be read.");
+create_exception!(
+    prescribed,
+    PrescribedError,
+    PyValueError,
+    "Base of every prescribed error (a ValueError)."
+);
+create_exception!(
+    prescribed,
+    ParameterError,
+    PrescribedError,
+    "An invalid parameter, refused when the object is built."
+);
+create_exception!(
+    prescribed,
+    InputError,
+    PrescribedError,
+    "A bad array or value passed to a call (shape, dtype, NaN, ...)."
+);
+create_exception!(
+    prescribed,
+    EnvelopeExitError,
+    PrescribedError,
+    "A tracking error reached the edge of psi(t); attributes joint, t, e, psi, v."
+);
+create_exception!(
+    prescribed,
+    TimeOrderError,
+    PrescribedError,
+    "A controller was called at a time not after its previous call."
+);
+create_exception!(
+    prescribed,
+    TrajectoryError,
+    PrescribedError,
+    "An unreachable or singular point of a reference trajectory."
+);
+create_exception!(
+    prescribed,
+    ConfigError,
+    PrescribedError,
+    "A configuration or model file that cannot be read."
+);
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
@@ -30,11 +65,27 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
 /// The boundary conversion.
 pub(crate) fn to_py(py: Python<'_>, e: Error) -> PyErr {
     let msg = e.to_string();
+    if let Error::InFile { .. } = e {
+        // A value read from a file: a parameter error (a bad value) or a
+        // configuration error (a file that cannot be used), message and all.
+        return match e.innermost() {
+            Error::InvalidParameter { .. }
+            | Error::StateLength { .. }
+            | Error::WrongLength { .. }
+            | Error::NonFinite { .. } => ParameterError::new_err(msg),
+            _ => ConfigError::new_err(msg),
+        };
+    }
     match e {
         Error::InvalidParameter { .. } | Error::StateLength { .. } => ParameterError::new_err(msg),
         Error::WrongLength { .. } | Error::NonFinite { .. } => InputError::new_err(msg),
         Error::EnvelopeExit {
-            joint, t, e: err, psi, v, ..
+            joint,
+            t,
+            e: err,
+            psi,
+            v,
+            ..
         } => {
             let pyerr = EnvelopeExitError::new_err(msg);
             let value = pyerr.value(py);
@@ -47,6 +98,7 @@ pub(crate) fn to_py(py: Python<'_>, e: Error) -> PyErr {
         Error::TimeNotIncreasing { .. } => TimeOrderError::new_err(msg),
         Error::Unreachable { .. } | Error::Singular { .. } => TrajectoryError::new_err(msg),
         Error::Toml { .. } | Error::Io { .. } | Error::Structure(_) => ConfigError::new_err(msg),
+        Error::InFile { .. } => ParameterError::new_err(msg), // handled above
     }
 }
 
@@ -70,7 +122,9 @@ pub(crate) trait BuildErr<T> {
 impl<T> BuildErr<T> for crate::Result<T> {
     fn param_err(self, py: Python<'_>) -> PyResult<T> {
         self.map_err(|e| match e {
-            Error::WrongLength { .. } | Error::NonFinite { .. } => ParameterError::new_err(e.to_string()),
+            Error::WrongLength { .. } | Error::NonFinite { .. } => {
+                ParameterError::new_err(e.to_string())
+            }
             other => to_py(py, other),
         })
     }

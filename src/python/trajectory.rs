@@ -7,7 +7,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use super::arm::Arm;
-use super::arrays::{read_vec, rows_to_py, vec_to_py};
+use super::arrays::{check_finite, finite_number, read_vec, rows_to_py, vec_to_py};
 use super::errors::{BuildErr, IntoPy};
 use super::kwargs::merge;
 use crate::trajectory::{IkTrajectory, JointTrajectory, PaperPath};
@@ -35,7 +35,11 @@ type Triple2<'py> = (
 impl PyIkTrajectory {
     #[new]
     #[pyo3(signature = (arm, **kwargs))]
-    fn new(py: Python<'_>, arm: PyRef<'_, Arm>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+    fn new(
+        py: Python<'_>,
+        arm: PyRef<'_, Arm>,
+        kwargs: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
         let path = merge(&PaperPath::default(), kwargs, "IkTrajectory")?;
         Ok(PyIkTrajectory {
             inner: Arc::new(IkTrajectory::new(&arm.chain, path).param_err(py)?),
@@ -49,14 +53,20 @@ impl PyIkTrajectory {
     }
 
     /// (q_d, q_d', q_d'') at time `t`, each (n,).
-    fn reference<'py>(&self, py: Python<'py>, t: f64) -> PyResult<Triple<'py>> {
+    fn reference<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Triple<'py>> {
+        let t = finite_number("t", t)?;
         let r = self.inner.eval(t).py_err(py)?;
-        Ok((vec_to_py(py, &r.q), vec_to_py(py, &r.qd), vec_to_py(py, &r.qdd)))
+        Ok((
+            vec_to_py(py, &r.q),
+            vec_to_py(py, &r.qd),
+            vec_to_py(py, &r.qdd),
+        ))
     }
 
     /// (q_d, q_d', q_d'') at every time of `times`, each (N, n).
     fn sample<'py>(&self, py: Python<'py>, times: &Bound<'py, PyAny>) -> PyResult<Triple2<'py>> {
         let ts = read_vec("times", times)?;
+        check_finite("times", &ts)?;
         let n = self.inner.dof();
         let (mut q, mut qd, mut qdd) = (
             vec![0.0; ts.len() * n],
@@ -77,12 +87,18 @@ impl PyIkTrajectory {
     }
 
     /// Desired end-effector positions p(t) of eq. 27 at every time, (N, 3).
-    fn cartesian<'py>(&self, py: Python<'py>, times: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    fn cartesian<'py>(
+        &self,
+        py: Python<'py>,
+        times: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let ts = read_vec("times", times)?;
+        check_finite("times", &ts)?;
         let mut out = Vec::with_capacity(ts.len() * 3);
         for &t in &ts {
             out.extend_from_slice(self.inner.path().eval(t).p.as_slice());
         }
+        check_finite("cartesian path (times too large)", &out)?;
         rows_to_py(py, out, ts.len(), 3)
     }
 

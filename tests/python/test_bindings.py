@@ -999,7 +999,10 @@ def test_closed_loop_step_into_mujoco(arm, traj, kind, mjdata):
         assert d.ctrl.ctypes.data == ctrl_addr and d.qfrc_applied.ctypes.data == app_addr
         for key, val in twin.signals().items():
             np.testing.assert_array_equal(loop.signals()[key], val)
-        np.testing.assert_array_equal(loop.state(), twin.state())
+        # The loop state starts with the controller's (then its own step index,
+        # last time and held torque).
+        np.testing.assert_array_equal(loop.state()[: twin.state().size], twin.state())
+        assert loop.state().size == twin.state().size + 2 + 3
         mujoco.mj_step(m, d)
     # The loop holds a copy: the controller passed in is untouched.
     np.testing.assert_array_equal(ctrl_obj.state(), before)
