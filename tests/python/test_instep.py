@@ -178,3 +178,59 @@ def test_rk4_is_refused_by_the_callback_itself(setup):
         with pytest.raises(InStepError, match="RK4"):
             ins.check()
     np.testing.assert_array_equal(d.ctrl, 0.0)
+
+
+def test_a_nan_state_never_becomes_a_nan_torque(setup):
+    cfg, arm, ref, eff, env, q0, qd0 = setup
+    m = build_plant_model(timestep=0.001, nuserdata=userdata_size(3))
+    d = mujoco.MjData(m)
+    loop = pp.ClosedLoop(cfg.pp_itsmc(arm), ref, eff)
+    with InStep([loop], env) as ins:
+        d.userdata[:] = ins.initial_userdata([0])[0]
+        d.qpos[:] = q0
+        d.qvel[:] = [np.nan, 0.0, 0.0]
+        mujoco.mj_forward(m, d)
+        ins.check()
+    assert np.all(np.isfinite(d.ctrl)) and np.all(np.isfinite(d.qfrc_applied))
+    np.testing.assert_array_equal(d.ctrl, 0.0)
+    status = d.userdata[pp._core.instep_layout(3)["header"]["status"]]
+    assert status == 2.0  # controller error: the simulation is marked, not driven
+
+
+def test_time_going_backwards_in_mujoco_is_marked(setup):
+    cfg, arm, ref, eff, env, q0, qd0 = setup
+    m = build_plant_model(timestep=0.001, nuserdata=userdata_size(3))
+    d = mujoco.MjData(m)
+    loop = pp.ClosedLoop(cfg.pp_itsmc(arm), ref, eff)
+    with InStep([loop], env) as ins:
+        d.userdata[:] = ins.initial_userdata([0])[0]
+        d.qpos[:] = q0
+        for _ in range(5):
+            mujoco.mj_step(m, d)
+        d.time = 0.001  # rewound without re-initialising the userdata
+        mujoco.mj_step(m, d)
+        ins.check()
+    hdr = pp._core.instep_layout(3)["header"]
+    assert d.userdata[hdr["status"]] == 3.0
+    assert d.userdata[hdr["calls"]] == 5
+
+
+def test_repeated_forward_at_the_same_time_is_idempotent(setup):
+    """mj_forward before mj_step (at the same t) must not advance the controller twice."""
+    cfg, arm, ref, eff, env, q0, qd0 = setup
+    m = build_plant_model(PlantParams(mass_scale=1.3), timestep=0.001, nuserdata=userdata_size(3))
+    runs = []
+    for extra_forward in (False, True):
+        d = mujoco.MjData(m)
+        loop = pp.ClosedLoop(cfg.pp_itsmc(arm), ref, eff)
+        with InStep([loop], env) as ins:
+            d.userdata[:] = ins.initial_userdata([0])[0]
+            d.qpos[:] = q0
+            for _ in range(200):
+                if extra_forward:
+                    mujoco.mj_forward(m, d)
+                mujoco.mj_step(m, d)
+            ins.check()
+        runs.append((d.qpos.copy(), d.userdata.copy()))
+    np.testing.assert_array_equal(runs[0][0], runs[1][0])
+    np.testing.assert_array_equal(runs[0][1], runs[1][1])
