@@ -1,0 +1,544 @@
+"""Running a sweep: shards, on this machine or on Dask, resumable.
+
+The sweep is cut into shards of ``shard_size`` consecutive samples. A shard
+is one task: it draws its samples (from ``(seed, i)`` alone), compiles their
+plants through MjSpec and runs every (sample, controller) simulation with
+:func:`prescribed.batch.run_batch` (``mode="batch"``: one batch, the
+controller inside MuJoCo's step, on every core) or one simulation at a time
+(``mode="serial"``: the reference for the batched results). Shards go to an
+executor, the one code path of every mode:
+
+- ``batch`` / ``serial``: an in-process executor (a shard runs when
+  submitted);
+- ``dask``: ``distributed.Client.get_executor()`` on a ``LocalCluster``
+  (``workers`` processes) or on an existing cluster (``scheduler =
+  "tcp://HOST:PORT"``); each worker runs one shard at a time (the in-step
+  controller is process-wide) with its threads inside the batch.
+
+As each shard completes, the client writes ``shards/shard-00012.npz``
+atomically. ``resume=True`` skips the shards already written (the
+manifest ``sweep.json`` must match the configuration). The summary is then
+assembled from the shard files in sample order, so it is byte-identical in
+every mode, with any number of workers, and after any number of restarts.
+"""
+
+from __future__ import annotations
+
+import io as _io
+import json
+import math
+import os
+import platform
+import signal
+import socket
+import sys
+import threading
+import time
+from collections import deque
+from concurrent.futures import FIRST_COMPLETED, Future, wait
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Optional
+
+import mujoco
+import numpy as np
+
+from .. import io as rio
+from .._core import __version__ as _version
+from ..batch import run_batch, run_episode_fast
+from ..plant import MujocoPlant
+from . import plants
+from .config import CONTROLLER_LABELS, SweepConfig, load_sweep_config
+from .sampling import draw_sample
+from .summary import METRICS, read_summary, summary_rows, write_summary
+
+__all__ = ["MODES", "SweepResult", "run_shard", "run_sweep", "shard_path", "load_shard", "SweepInterrupted"]
+
+MODES = ("batch", "serial", "dask")
+MANIFEST = "sweep.json"
+SHARD_DIR = "shards"
+WORST_DIR = "worst"
+_SHARD_LOCK = threading.Lock()  # the in-step controller is process-wide
+
+
+class SweepError(ValueError):
+    """A sweep that cannot run or resume as asked."""
+
+
+class SweepInterrupted(RuntimeError):
+    """Raised by the test hook ``stop_after`` (a simulated kill)."""
+
+
+_BUILD_ID: Optional[str] = None
+
+
+def build_id() -> str:
+    """Identity of the code that computes: the extension's file hash and the
+    MuJoCo version. Shards of two builds are never mixed (a rebuilt
+    extension may change the last bits of every result)."""
+    global _BUILD_ID
+    if _BUILD_ID is None:
+        import hashlib
+
+        from .. import _core
+
+        h = hashlib.sha256()
+        with open(_core.__file__, "rb") as f:
+            for block in iter(lambda: f.read(1 << 20), b""):
+                h.update(block)
+        _BUILD_ID = f"prescribed {_version} ({h.hexdigest()[:16]}), mujoco {mujoco.__version__}"
+    return _BUILD_ID
+
+
+def shard_path(out: Path, shard: int) -> Path:
+    return Path(out) / SHARD_DIR / f"shard-{shard:05d}.npz"
+
+
+def _worker_threads(default: int) -> int:
+    """Threads a shard's batch may use: the Dask worker's, else ``default``."""
+    try:
+        from distributed import get_worker
+
+        w = get_worker()
+    except (ImportError, ValueError):
+        return default
+    st = getattr(w, "state", None)
+    return int(getattr(st, "nthreads", None) or getattr(w, "nthreads", None) or default)
+
+
+def run_shard(cfg: SweepConfig, shard: int, mode: str = "batch", nthread: Optional[int] = None) -> dict[str, Any]:
+    """Run one shard; return its results as plain arrays (see :func:`load_shard`)."""
+    if mode not in ("batch", "serial"):
+        raise ValueError(f"shard mode must be 'batch' or 'serial', got {mode!r}")
+    nthread = _worker_threads(0) if nthread is None else int(nthread)
+    # The whole shard holds the lock, plant compilation included: mjcb_control
+    # is process-wide and MjSpec.compile runs MuJoCo's forward passes
+    # (mj_setConst), so a plant compiled in another thread while a batch runs
+    # would reach the in-step controller (which refuses it and fails the batch).
+    with _SHARD_LOCK:
+        return _run_shard(cfg, shard, mode, nthread)
+
+
+def _run_shard(cfg: SweepConfig, shard: int, mode: str, nthread: int) -> dict[str, Any]:
+    t0 = time.perf_counter()
+    rng = cfg.shard_range(shard)
+    setup = plants.Setup(cfg)
+    samples = [draw_sample(cfg, i) for i in rng]
+    models = [plants.build_model(cfg, s) for s in samples]
+    sim_models, loops, sample_idx, ctrl = [], [], [], []
+    params = np.array([[v for v in s.row(cfg).values()] for s in samples], dtype=float)
+    prow = []
+    for k, (s, m) in enumerate(zip(samples, models)):
+        for c in cfg.controllers:
+            sim_models.append(m)
+            loops.append(setup.loop(s, c))
+            sample_idx.append(s.index)
+            ctrl.append(c)
+            prow.append(k)
+    t_build = time.perf_counter() - t0
+    nsim = len(loops)
+    t1 = time.perf_counter()
+    if mode == "batch":
+        res = [run_batch(sim_models, loops, list(range(nsim)), setup.q0, setup.qd0, cfg.steps, setup.pp,
+                         cfg.transient, chunk=cfg.chunk, nthread=nthread)]
+    else:
+        res = [run_batch([m], [lp], [0], setup.q0, setup.qd0, cfg.steps, setup.pp, cfg.transient,
+                         chunk=cfg.chunk, nthread=1) for m, lp in zip(sim_models, loops)]
+    t_step = time.perf_counter() - t1
+    cat = lambda f: np.concatenate([np.asarray(f(r)) for r in res])  # noqa: E731
+    return {
+        "shard": shard,
+        "sample": np.asarray(sample_idx, dtype=np.int64),
+        "controller": np.asarray(ctrl, dtype=str),
+        "status": np.asarray([s for r in res for s in r.status], dtype=str),
+        "message": np.asarray([s for r in res for s in r.message], dtype=str),
+        "t_end": cat(lambda r: r.t_end).astype(float),
+        "exit_joint": cat(lambda r: r.exit_joint).astype(np.int64),
+        "exit_values": cat(lambda r: r.exit_values).reshape(nsim, 3).astype(float),
+        "steps": cat(lambda r: r.steps_done).astype(np.int64),
+        "metrics": {k: cat(lambda r, k=k: r.metrics[k]).reshape(nsim, cfg.n).astype(float) for k in METRICS},
+        "params": params[np.asarray(prow, dtype=np.int64)],
+        "meta": {
+            "shard": shard,
+            "samples": [rng.start, rng.stop],
+            "config_sha256": cfg.sha256,
+            "build": build_id(),
+            "mode": mode,
+            "nthread": nthread,
+            "host": socket.gethostname(),
+            "pid": os.getpid(),
+            "build_seconds": t_build,
+            "step_seconds": t_step,
+            "sim_steps": int(nsim * cfg.steps),
+        },
+    }
+
+
+def _shard_bytes(res: dict[str, Any]) -> bytes:
+    arrays = {k: v for k, v in res.items() if k not in ("metrics", "meta", "shard")}
+    for k, v in res["metrics"].items():
+        arrays[f"metric__{k}"] = v
+    arrays["meta"] = np.array(json.dumps(res["meta"], sort_keys=True))
+    buf = _io.BytesIO()
+    np.savez(buf, **arrays)
+    return buf.getvalue()
+
+
+def load_shard(path: Path) -> dict[str, Any]:
+    """A shard file back as the dict :func:`run_shard` returned."""
+    with np.load(path, allow_pickle=False) as z:
+        out: dict[str, Any] = {"metrics": {}}
+        for k in z.files:
+            if k.startswith("metric__"):
+                out["metrics"][k[len("metric__"):]] = z[k]
+            elif k == "meta":
+                out["meta"] = json.loads(str(z[k]))
+            else:
+                out[k] = z[k]
+    out["shard"] = out["meta"]["shard"]
+    return out
+
+
+def _valid_shard(path: Path, cfg: SweepConfig, shard: int) -> bool:
+    try:
+        sh = load_shard(path)
+    except Exception:
+        return False
+    rng = cfg.shard_range(shard)
+    return (sh["meta"].get("config_sha256") == cfg.sha256 and sh["meta"].get("build") == build_id()
+            and sh["meta"].get("samples") == [rng.start, rng.stop]
+            and len(sh["sample"]) == len(rng) * len(cfg.controllers))
+
+
+# --------------------------------------------------------------------------
+# Executors: one interface (submit -> Future) for every mode
+# --------------------------------------------------------------------------
+
+
+class _InlineExecutor:
+    """Runs a task when it is submitted (this process, the batch on every core)."""
+
+    limit = 1
+
+    def submit(self, fn: Callable, *args: Any, **kwargs: Any) -> Future:
+        f: Future = Future()
+        try:
+            f.set_result(fn(*args, **kwargs))
+        except Exception as exc:  # KeyboardInterrupt and the like propagate at once
+            f.set_exception(exc)
+        return f
+
+    def close(self) -> None:
+        pass
+
+
+class _DaskExecutor:
+    """``distributed`` through its concurrent.futures executor."""
+
+    def __init__(self, scheduler: Optional[str], workers: Optional[int], threads: Optional[int]) -> None:
+        from distributed import Client, LocalCluster
+
+        self.cluster = None
+        if scheduler:
+            self.client = Client(scheduler)
+            self.nthread = None  # each worker's own thread count
+        else:
+            cpus = os.cpu_count() or 1
+            nw = int(workers) if workers else min(cpus, 4)
+            self.nthread = int(threads) if threads else max(1, cpus // nw)
+            self.cluster = LocalCluster(n_workers=nw, threads_per_worker=1, processes=True,
+                                        dashboard_address=None, silence_logs=40)
+            self.client = Client(self.cluster)
+        info = self.client.scheduler_info()
+        self.nworkers = max(1, len(info.get("workers", {})))
+        self.limit = 2 * sum(w.get("nthreads", 1) for w in info.get("workers", {}).values()) or 2
+        self.executor = self.client.get_executor(pure=False)
+        self.address = self.client.scheduler.address
+
+    def submit(self, fn: Callable, *args: Any, **kwargs: Any) -> Future:
+        return self.executor.submit(fn, *args, **kwargs)
+
+    def close(self) -> None:
+        try:
+            self.client.close()
+        finally:
+            if self.cluster is not None:
+                self.cluster.close()
+
+
+# --------------------------------------------------------------------------
+# The sweep
+# --------------------------------------------------------------------------
+
+
+@dataclass
+class SweepResult:
+    out: Path
+    config: SweepConfig
+    summary: dict[str, np.ndarray]
+    stats: dict[str, dict[str, Any]]
+    shards_run: int
+    shards_skipped: int
+    timing: dict[str, float] = field(default_factory=dict)
+    worst: list[dict[str, Any]] = field(default_factory=list)
+    figures: list[tuple[str, str]] = field(default_factory=list)
+
+
+def _manifest(cfg: SweepConfig) -> dict[str, Any]:
+    return {
+        "config_sha256": cfg.sha256,
+        "source": cfg.source,
+        "name": cfg.name,
+        "seed": cfg.seed,
+        "samples": cfg.samples,
+        "shard_size": cfg.shard_size,
+        "nshards": cfg.nshards,
+        "controllers": list(cfg.labels),
+        "steps": cfg.steps,
+        "dt": cfg.dt,
+        "build": build_id(),
+        "prescribed": _version,
+        "mujoco": mujoco.__version__,
+    }
+
+
+def _prepare(out: Path, cfg: SweepConfig, resume: bool, overwrite: bool) -> None:
+    out = Path(out)
+    man = out / MANIFEST
+    if resume and man.is_file():
+        old = json.loads(man.read_text())
+        for key in ("config_sha256", "samples", "shard_size", "build"):
+            if old.get(key) != _manifest(cfg)[key]:
+                why = ("the extension or MuJoCo changed: shards of two builds would be mixed" if key == "build"
+                       else "the configuration, experiment or MJCF changed")
+                raise SweepError(
+                    f"{out}: cannot resume: the sweep there has {key} = {old.get(key)!r}, this one "
+                    f"{_manifest(cfg)[key]!r} ({why}); use --overwrite or another --out"
+                )
+        rio.prepare_output_dir(out, overwrite=True)
+    else:
+        shards = sorted((out / SHARD_DIR).glob("shard-*.npz")) if (out / SHARD_DIR).is_dir() else []
+        if resume and shards:
+            raise SweepError(f"{out}: cannot resume: shard files without a {MANIFEST}; use --overwrite")
+        try:
+            rio.prepare_output_dir(out, overwrite=overwrite or resume)
+        except rio.OutputExistsError as exc:
+            raise rio.OutputExistsError(f"{exc} (or --resume to continue a sweep)") from None
+        if shards and not overwrite:
+            raise rio.OutputExistsError(f"{out} holds shard files; pass --resume, --overwrite or another --out")
+        if overwrite:
+            for p in shards:
+                p.unlink()
+            wd = out / WORST_DIR
+            if wd.is_dir():
+                for p in list(wd.glob("*.csv")) + list(wd.glob("*.xml")):
+                    p.unlink()
+    (out / SHARD_DIR).mkdir(parents=True, exist_ok=True)
+    for tmp in (out / SHARD_DIR).glob(".shard-*.tmp"):  # left by a kill during a write
+        tmp.unlink()
+    rio.atomic_write_json(man, _manifest(cfg))
+
+
+def _severity(status: str, held: int) -> int:
+    return {"diverged": 3, "envelope_exit": 2}.get(status, 0 if held else 1)
+
+
+def worst_cases(summary: dict[str, np.ndarray], label: str, k: int) -> list[int]:
+    """Row indices of the ``k`` worst runs of a controller: diverged, then
+    envelope exits, then the rest, each by envelope ratio (largest first)."""
+    idx = np.flatnonzero(summary["controller"] == label)
+    key = []
+    for i in idx:
+        r = summary["envelope_ratio"][i]
+        key.append((-_severity(summary["status"][i], summary["envelope_held"][i]),
+                    -(r if math.isfinite(r) else math.inf), int(summary["sample"][i])))
+    order = sorted(range(len(idx)), key=lambda j: key[j])
+    return [int(idx[j]) for j in order[:k]]
+
+
+def _write_worst(out: Path, cfg: SweepConfig, summary: dict[str, np.ndarray]) -> list[dict[str, Any]]:
+    if cfg.worst_cases <= 0:
+        return []
+    wd = out / WORST_DIR
+    wd.mkdir(exist_ok=True)
+    setup = plants.Setup(cfg)
+    keys = {v: k for k, v in CONTROLLER_LABELS.items()}
+    done = []
+    for label in cfg.labels:
+        for row in worst_cases(summary, label, cfg.worst_cases):
+            i = int(summary["sample"][row])
+            s = draw_sample(cfg, i)
+            with _SHARD_LOCK:
+                plant = MujocoPlant(plants.build_model(cfg, s))
+                loop = setup.loop(s, keys[label])
+                ep = run_episode_fast(plant, loop, cfg.steps, setup.q0, setup.qd0, setup.reference,
+                                      setup.pp.psi, label, setup.pp, cfg.transient)
+            stem = f"{keys[label]}-sample-{i:05d}"
+            rio.atomic_write_csv(wd / f"{stem}.csv", ep.columns, ep.data)
+            rio.atomic_write_text(wd / f"sample-{i:05d}.xml", plants.sample_mjcf(cfg, i))
+            consistent = ep.status == summary["status"][row] and ep.data.shape[0] == int(summary["steps"][row])
+            done.append({"controller": label, "sample": i, "status": ep.status, "steps": int(ep.data.shape[0]),
+                         "envelope_ratio": float(summary["envelope_ratio"][row]), "log": f"{WORST_DIR}/{stem}.csv",
+                         "mjcf": f"{WORST_DIR}/sample-{i:05d}.xml", "consistent": bool(consistent),
+                         "message": ep.message})
+    return done
+
+
+def run_sweep(
+    config: SweepConfig | str | Path,
+    out: str | Path,
+    *,
+    mode: str = "batch",
+    scheduler: Optional[str] = None,
+    workers: Optional[int] = None,
+    threads: Optional[int] = None,
+    shard_size: Optional[int] = None,
+    resume: bool = False,
+    overwrite: bool = False,
+    progress: bool = True,
+    figures: bool = True,
+    report: bool = True,
+    stop_after: Optional[int] = None,
+    on_shard: Optional[Callable[[int], None]] = None,
+) -> SweepResult:
+    """Run a sweep into ``out`` (see the module docstring).
+
+    ``threads``: threads of each shard's batch (default: every core in
+    ``batch`` mode; ``cpu_count // workers`` per worker of a LocalCluster).
+    ``stop_after`` (tests): raise :class:`SweepInterrupted` after writing that
+    many shards, as if the process were killed there; the environment
+    variable ``PRESCRIBED_SWEEP_KILL_AFTER=k`` makes the process SIGKILL
+    itself after writing ``k`` shards (a real kill at a known point).
+    """
+    if mode not in MODES:
+        raise SweepError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
+    if not isinstance(config, SweepConfig):
+        config = load_sweep_config(config, **({"shard_size": shard_size} if shard_size else {}))
+    elif shard_size:
+        from dataclasses import replace
+
+        config = replace(config, shard_size=int(shard_size))
+    cfg = config
+    out = Path(out)
+    t_start = time.perf_counter()
+    _prepare(out, cfg, resume, overwrite)
+    todo = [s for s in range(cfg.nshards) if not (resume and shard_path(out, s).is_file()
+                                                    and _valid_shard(shard_path(out, s), cfg, s))]
+    skipped = cfg.nshards - len(todo)
+    done_samples = sum(len(cfg.shard_range(s)) for s in range(cfg.nshards) if s not in set(todo))
+    bar = None
+    if progress:
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=cfg.samples, initial=done_samples, unit="sample", desc=f"sweep {cfg.name}",
+                   dynamic_ncols=True, smoothing=0.1)
+    timing = {"build_seconds": 0.0, "step_seconds": 0.0, "write_seconds": 0.0, "sim_steps": 0.0}
+    executor: Any
+    shard_mode = "serial" if mode == "serial" else "batch"
+    nthread: Optional[int]
+    if mode == "dask":
+        te = time.perf_counter()
+        executor = _DaskExecutor(scheduler, workers, threads)
+        timing["executor_seconds"] = time.perf_counter() - te
+        nthread = executor.nthread
+    else:
+        executor = _InlineExecutor()
+        nthread = 1 if mode == "serial" else (int(threads) if threads else 0)
+    written = 0
+    kill_env = os.environ.get("PRESCRIBED_SWEEP_KILL_AFTER")
+    kill_after = int(kill_env) if kill_env else None
+    try:
+        pending = deque(todo)
+        inflight: dict[Future, int] = {}
+        while pending or inflight:
+            while pending and len(inflight) < executor.limit:
+                s = pending.popleft()
+                inflight[executor.submit(run_shard, cfg, s, shard_mode, nthread)] = s
+            finished, _ = wait(list(inflight), return_when=FIRST_COMPLETED)
+            for f in sorted(finished, key=lambda f: inflight[f]):
+                s = inflight.pop(f)
+                res = f.result()
+                if res["meta"]["build"] != build_id():
+                    raise SweepError(
+                        f"shard {s} ran on {res['meta']['host']} (pid {res['meta']['pid']}) with another build "
+                        f"({res['meta']['build']}) than this client ({build_id()}): install the same "
+                        "prescribed and MuJoCo on every worker"
+                    )
+                tw = time.perf_counter()
+                rio.atomic_write_bytes(shard_path(out, s), _shard_bytes(res))
+                timing["write_seconds"] += time.perf_counter() - tw
+                timing["build_seconds"] += res["meta"]["build_seconds"]
+                timing["step_seconds"] += res["meta"]["step_seconds"]
+                timing["sim_steps"] += res["meta"]["sim_steps"]
+                written += 1
+                if bar is not None:
+                    bar.update(len(cfg.shard_range(s)))
+                if on_shard is not None:
+                    on_shard(s)
+                if kill_after is not None and written >= kill_after:
+                    os.kill(os.getpid(), signal.SIGKILL)  # test hook: a real kill at a known point
+                if stop_after is not None and written >= stop_after:
+                    for g in inflight:
+                        g.cancel()
+                    raise SweepInterrupted(f"stopped after {written} shard(s) (stop_after)")
+    finally:
+        if bar is not None:
+            bar.close()
+        executor.close()
+    timing["shards_seconds"] = time.perf_counter() - t_start
+
+    # Assemble from the files, in sample order: the same bytes in every mode.
+    tw = time.perf_counter()
+    shards = [load_shard(shard_path(out, s)) for s in range(cfg.nshards)]
+    rows = summary_rows(cfg, shards)
+    write_summary(out / "summary.csv", cfg, rows)
+    rio.atomic_write_text(out / "config.toml", cfg.text if cfg.text.endswith("\n") else cfg.text + "\n")
+    rio.atomic_write_text(out / "experiment.toml",
+                          f"# The experiment of this sweep, resolved ({cfg.experiment_source} with the sweep's overrides)\n"
+                          + cfg.experiment_toml)
+    timing["summary_seconds"] = time.perf_counter() - tw
+    summary = read_summary(out / "summary.csv")
+    from .summary import controller_stats
+
+    stats = {label: controller_stats(summary, label) for label in cfg.labels}
+    tw = time.perf_counter()
+    worst = _write_worst(out, cfg, summary)
+    timing["worst_seconds"] = time.perf_counter() - tw
+    figs: list[tuple[str, str]] = []
+    if figures:
+        from . import figures as sfig
+
+        tw = time.perf_counter()
+        figs = sfig.write_figures(out, cfg, summary)
+        timing["figures_seconds"] = time.perf_counter() - tw
+    timing["total_seconds"] = time.perf_counter() - t_start
+    result = SweepResult(out, cfg, summary, stats, len(todo), skipped, timing, worst, figs)
+    rio.atomic_write_json(out / "results.json", {
+        "config_sha256": cfg.sha256,
+        "stats": _finite(stats),
+        "worst_cases": _finite(worst),
+        "shards": {"total": cfg.nshards, "run_this_time": len(todo), "skipped_resumed": skipped},
+        "mode": mode,
+        "timing_last_run": _finite(timing),
+        "versions": {"prescribed": _version, "mujoco": mujoco.__version__, "numpy": np.__version__,
+                     "python": sys.version.split()[0], "platform": platform.platform()},
+    })
+    if report:
+        from . import report as srep
+
+        srep.write_readme(out / "README.md", result)
+    return result
+
+
+def _finite(obj: Any) -> Any:
+    """JSON-safe copy: non-finite floats become strings ("nan", "inf")."""
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_finite(v) for v in obj]
+    if isinstance(obj, (float, np.floating)):
+        f = float(obj)
+        return f if math.isfinite(f) else str(f)
+    if isinstance(obj, np.integer):
+        return int(obj)
+    return obj
