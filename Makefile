@@ -43,7 +43,7 @@ test-python: $(EXT_STAMP) stubcheck
 
 bench: $(EXT_STAMP)
 	cargo bench --bench controller_step -- --warm-up-time 1 --measurement-time 3
-	$(PY) -m prescribed bench
+	$(PY) -m prescribed bench --sweep
 
 long-tests: $(EXT_STAMP)
 	PRESCRIBED_LONG=1 $(PY) -m pytest -q -m long

@@ -33,6 +33,13 @@ def _bench(args: argparse.Namespace) -> int:
                     repeats=args.repeats, out=args.out)
     print(format_table(res))
     print(f"written to {args.out}")
+    if args.sweep:
+        from .sweep.bench import bench_sweep, format_sweep_rows
+
+        out = str(args.out).replace(".json", "_sweep.json")
+        sres = bench_sweep(samples=args.nsim, seconds=args.sweep_horizon, dask=True, workers=2, out=out)
+        print(format_sweep_rows(sres))
+        print(f"written to {out}")
     return 0
 
 
@@ -55,6 +62,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     p.add_argument("--sweep-seconds", type=float, default=2.0, help="horizon of the sweep rows, s (default 2)")
     p.add_argument("--repeats", type=int, default=3, help="best of this many runs (default 3)")
     p.add_argument("--out", default="results/bench.json", help="JSON output (default results/bench.json)")
+    p.add_argument("--sweep", action="store_true",
+                   help="also the whole-sweep rows (sampling, plant building and writing included; "
+                        "batched and on a Dask LocalCluster of 2 workers), into <out>_sweep.json")
+    p.add_argument("--sweep-horizon", type=float, default=20.0, help="episode length of the whole-sweep rows, s")
     p.set_defaults(func=_bench)
 
     from .sweep.cli import add_sweep_parser

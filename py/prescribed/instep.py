@@ -11,6 +11,12 @@ small ``nuserdata``, another joint count, RK4, userdata not initialised).
 Each simulation's controller state, latest signals and online metrics live in
 its ``mjData.userdata`` (:func:`layout`), so ``mujoco.batch`` runs the
 callback on its own threads with one independent controller per simulation.
+
+Because the callback is process-wide, anything else that runs ``mj_forward``
+in the process while it is installed meets it — ``MjSpec.compile()`` does
+too. Such calls are refused and counted, and :meth:`InStep.check` raises; so
+do not compile or step other models in other threads while a batch runs (the
+sweep runner holds a process lock over each shard for this reason).
 """
 
 from __future__ import annotations
