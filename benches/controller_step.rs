@@ -15,6 +15,7 @@ use std::hint::black_box;
 use std::sync::Arc;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use prescribed::closed_loop::ClosedLoop;
 use prescribed::control::{Controller, Itsmc, ItsmcParams, PpItsmc, PpItsmcParams};
 use prescribed::model::{SerialChain, Workspace};
 use prescribed::plant::{EffectsConfig, PlantEffects, RigidPlant};
@@ -144,5 +145,51 @@ fn model(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, controllers, model);
+/// One whole closed-loop step as the in-step callback runs it: the
+/// reference (IK), PP-ITSMC, the paper's friction and disturbance, and the
+/// loop state saved and restored as in a simulation's userdata.
+fn closed_loop(c: &mut Criterion) {
+    let arm = Arc::new(SerialChain::default_arm());
+    let reference = Arc::new(IkTrajectory::new(&arm, PaperPath::default()).unwrap());
+    let effects = PlantEffects::new(EffectsConfig::default(), 3).unwrap();
+    let ctrl = PpItsmc::new(arm.clone(), PpItsmcParams::default()).unwrap();
+    let mut cl = ClosedLoop::new(ctrl.into(), reference.clone(), effects.clone()).unwrap();
+    let (mut tau, mut applied) = ([0.0; 3], [0.0; 3]);
+    let mut k = 0usize;
+    let mut state = cl.state();
+    // Measured states near the path (inside psi_inf), precomputed.
+    let states: Vec<(f64, [f64; 3], [f64; 3])> = (0..19_000)
+        .map(|j| {
+            let t = j as f64 * DT;
+            let r = reference.eval(t).unwrap();
+            (
+                t,
+                [r.q[0] + 1e-3, r.q[1] - 1e-3, r.q[2] + 5e-4],
+                [r.qd[0], r.qd[1], r.qd[2]],
+            )
+        })
+        .collect();
+    c.bench_function("closed_loop_step", |b| {
+        b.iter(|| {
+            let (t, q, qd) = &states[k];
+            cl.set_state(&state).unwrap();
+            if cl.step(*t, q, qd, &mut tau, &mut applied).is_err() {
+                k = 0;
+                cl.reset();
+                state = cl.state();
+                return;
+            }
+            cl.state_into(&mut state);
+            black_box((&tau, &applied));
+            k += 1;
+            if k >= states.len() {
+                k = 0;
+                cl.reset();
+                state = cl.state();
+            }
+        })
+    });
+}
+
+criterion_group!(benches, controllers, model, closed_loop);
 criterion_main!(benches);

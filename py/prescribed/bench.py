@@ -241,6 +241,30 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
 
     rows["numpy controller loop"] = _best(numpy_loop, repeats) / nsteps_np
 
+    # The control law alone: one PP-ITSMC step (nominal model included) in
+    # numpy and in Rust called from Python, at the same advancing states.
+    ncalls = 2000
+    ts = 1e-3 * np.arange(ncalls)
+    qr, qdr, qddr = reference.sample(ts)
+    qs = qr + 1e-3 * np.sin(ts[:, None] * 7.0 + np.arange(n)[None, :])  # inside psi_inf = 5e-3
+    args = [(float(ts[k]), qs[k].copy(), qdr[k].copy(), qr[k].copy(), qdr[k].copy(), qddr[k].copy()) for k in range(ncalls)]
+
+    def law_numpy():
+        c = numpy_pp_itsmc_step(arm, params)
+        for a in args:
+            c.torque(*a)
+
+    def law_rust():
+        c = cfg.pp_itsmc(arm)
+        out = np.zeros(n)
+        for a in args:
+            c.torque_into(*a, out)
+
+    law_rows = {
+        "PP-ITSMC step, numpy (per call)": _best(law_numpy, repeats) / ncalls,
+        "PP-ITSMC step, Rust from Python (per call)": _best(law_rust, repeats) / ncalls,
+    }
+
     # sweep of perturbed plants
     rng = np.random.default_rng(seed)
     sweep_steps = int(round(sweep_seconds / 0.001))
@@ -287,6 +311,11 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
         "timing": "best of repeats, wall clock",
         "plant_build_seconds_for_sweep": build_s,
         "rows": table,
+        "control_law": [
+            {"path": k, "us_per_call": v * 1e6,
+             "ratio_numpy_to_rust": law_rows["PP-ITSMC step, numpy (per call)"] / v}
+            for k, v in law_rows.items()
+        ],
         "machine": {"platform": platform.platform(), "cpus": os.cpu_count(), "processor": platform.processor()},
         "versions": {"mujoco": mujoco.__version__, "numpy": np.__version__},
     }
@@ -298,4 +327,6 @@ def format_table(result: dict) -> str:
     lines = [f"{'path':36s} {'µs/step':>10s} {'ratio':>8s}  (to)"]
     for r in result["rows"]:
         lines.append(f"{r['path']:36s} {r['us_per_step']:10.3f} {r['ratio']:8.3f}  ({r['ratio_to']})")
+    for r in result.get("control_law", []):
+        lines.append(f"{r['path']:44s} {r['us_per_call']:10.3f} µs  numpy/this = {r['ratio_numpy_to_rust']:.1f}")
     return "\n".join(lines)

@@ -86,4 +86,69 @@ impl Disturbance {
         }
         amp_scale * (sum + self.state_gain[i] * sig(q, self.state_exponent))
     }
+
+    /// `tau_d` of every joint into `out`, the same numbers as [`Self::torque`]
+    /// per joint; each distinct frequency's sine is computed once (the
+    /// paper's twelve terms have four frequencies).
+    pub fn torques_into(
+        &self,
+        t: f64,
+        q: &[f64],
+        amp_scale: f64,
+        freq_scale: f64,
+        out: &mut [f64],
+    ) {
+        const CACHE: usize = 16;
+        let mut args = [0.0f64; CACHE];
+        let mut sines = [0.0f64; CACHE];
+        let mut used = 0;
+        for (i, o) in out.iter_mut().enumerate().take(q.len()) {
+            let mut sum = 0.0;
+            for (a, w) in self.amplitudes[i].iter().zip(&self.frequencies[i]) {
+                let x = w * freq_scale * t;
+                let s = match args[..used]
+                    .iter()
+                    .position(|&y| y.to_bits() == x.to_bits())
+                {
+                    Some(k) => sines[k],
+                    None => {
+                        let s = x.sin();
+                        if used < CACHE {
+                            args[used] = x;
+                            sines[used] = s;
+                            used += 1;
+                        }
+                        s
+                    }
+                };
+                sum += a * s;
+            }
+            *o = amp_scale * (sum + self.state_gain[i] * sig(q[i], self.state_exponent));
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn torques_into_equals_torque_per_joint_bit_for_bit() {
+        let d = Disturbance::paper();
+        let mut out = [0.0; 3];
+        for k in 0..2000 {
+            let t = k as f64 * 0.00731;
+            let q = [0.3 * (t).sin(), -1.1 + t * 0.01, -0.7 * (2.0 * t).cos()];
+            for (amp, freq) in [(1.0, 1.0), (2.5, 0.7), (0.0, 3.0)] {
+                d.torques_into(t, &q, amp, freq, &mut out);
+                for i in 0..3 {
+                    assert_eq!(
+                        out[i].to_bits(),
+                        d.torque(i, t, q[i], amp, freq).to_bits(),
+                        "t={t} i={i}"
+                    );
+                }
+            }
+        }
+    }
 }

@@ -134,8 +134,19 @@ impl PlantEffects {
     /// The applied generalised force `-(f_r + tau_d)` into `out` (length n).
     #[inline]
     pub fn applied_into(&self, t: f64, q: &[f64], qd: &[f64], out: &mut [f64]) {
+        if self.config.disturbance {
+            self.disturbance.torques_into(
+                t,
+                &q[..self.n],
+                self.config.disturbance_scale,
+                self.config.frequency_scale,
+                &mut out[..self.n],
+            );
+        } else {
+            out[..self.n].iter_mut().for_each(|x| *x = 0.0);
+        }
         for i in 0..self.n {
-            out[i] = -(self.friction_torque(i, qd[i]) + self.disturbance_torque(i, t, q[i]));
+            out[i] = -(self.friction_torque(i, qd[i]) + out[i]);
         }
     }
 }
