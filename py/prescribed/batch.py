@@ -211,7 +211,9 @@ def run_episode_fast(
     state before step k, the torque and applied force of step k, and the
     end-effector position of that state. ``plant.model`` must have
     ``nuserdata >= userdata_size(n)``."""
-    res = run_batch(plant.model, [loop], [0], q0, qd0, steps, envelope, transient, chunk=steps, nthread=1, record=True)
+    # Chunks of 1000 steps: an episode that ends early (envelope exit) stops
+    # being stepped at the end of its chunk instead of running on uncontrolled.
+    res = run_batch(plant.model, [loop], [0], q0, qd0, steps, envelope, transient, chunk=min(steps, 1000), nthread=1, record=True)
     n = loop.dof
     sig_off, _ = layout(n, int(loop.delay_steps))["blocks"]["signals"]
     names = loop.signal_names
