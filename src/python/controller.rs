@@ -302,62 +302,63 @@ impl PyPpItsmc {
     }
 }
 
-#[pymethods]
-impl PyItsmc {
-    /// ITSMC on the nominal `arm`; keywords `kp, ki1, ki2, w, delta, gamma`
-    /// override Table I.
-    #[new]
-    #[pyo3(signature = (arm, **kwargs))]
-    fn new(
-        py: Python<'_>,
-        arm: PyRef<'_, Arm>,
-        kwargs: Option<&Bound<'_, PyDict>>,
-    ) -> PyResult<Self> {
-        let params = merge(&ItsmcParams::default(), kwargs, "Itsmc")?;
-        Self::build(py, &arm, params)
-    }
+/// `new(arm, **kwargs)` and `from_toml(path, arm=None)` of a controller class.
+macro_rules! controller_constructors {
+    ($ty:ident, $core:ident, $params:ident, $label:literal, $table:literal, $field:ident, $doc:literal) => {
+        #[pymethods]
+        impl $ty {
+            #[doc = $doc]
+            #[new]
+            #[pyo3(signature = (arm, **kwargs))]
+            fn new(
+                py: Python<'_>,
+                arm: PyRef<'_, Arm>,
+                kwargs: Option<&Bound<'_, PyDict>>,
+            ) -> PyResult<Self> {
+                let params = merge(&$params::default(), kwargs, $label)?;
+                Self::build(py, &arm, params)
+            }
 
-    /// From the `[itsmc]` table of a TOML file (or its top-level keys).
-    #[staticmethod]
-    #[pyo3(signature = (path, arm = None))]
-    fn from_toml(py: Python<'_>, path: PathBuf, arm: Option<PyRef<'_, Arm>>) -> PyResult<Self> {
-        let file = read_params(py, &path, "itsmc", |f| f.itsmc)?;
-        let arm = arm.map(|a| a.clone()).unwrap_or_else(Arm::default_arm);
-        let inner = Itsmc::new(arm.chain.clone(), file.params.clone())
-            .map_err(|e| file.place(e))
-            .param_err(py)?;
-        Ok(Self::wrap(inner))
-    }
+            /// From the controller's table of a TOML file (or its top-level keys).
+            #[staticmethod]
+            #[pyo3(signature = (path, arm = None))]
+            fn from_toml(
+                py: Python<'_>,
+                path: PathBuf,
+                arm: Option<PyRef<'_, Arm>>,
+            ) -> PyResult<Self> {
+                let file = read_params(py, &path, $table, |f| f.$field)?;
+                let arm = arm.map(|a| a.clone()).unwrap_or_else(Arm::default_arm);
+                let inner = $core::new(arm.chain.clone(), file.params.clone())
+                    .map_err(|e| file.place(e))
+                    .param_err(py)?;
+                Ok(Self::wrap(inner))
+            }
+        }
+    };
 }
+
+controller_constructors!(
+    PyItsmc,
+    Itsmc,
+    ItsmcParams,
+    "Itsmc",
+    "itsmc",
+    itsmc,
+    "ITSMC on the nominal `arm`; keywords `kp, ki1, ki2, w, delta, gamma` override Table I."
+);
+controller_constructors!(
+    PyPpItsmc,
+    PpItsmc,
+    PpItsmcParams,
+    "PpItsmc",
+    "pp_itsmc",
+    pp_itsmc,
+    "PP-ITSMC on the nominal `arm`; keywords `kp, ki1, ki2, w, delta_l, delta_u, mu, psi0, psi_inf, eta, delta_s, alpha10, alpha20, alpha30, alpha40, phi0` override Table I."
+);
 
 #[pymethods]
 impl PyPpItsmc {
-    /// PP-ITSMC on the nominal `arm`; keywords `kp, ki1, ki2, w, delta_l,
-    /// delta_u, mu, psi0, psi_inf, eta, delta_s, alpha10, alpha20, alpha30,
-    /// alpha40, phi0` override Table I.
-    #[new]
-    #[pyo3(signature = (arm, **kwargs))]
-    fn new(
-        py: Python<'_>,
-        arm: PyRef<'_, Arm>,
-        kwargs: Option<&Bound<'_, PyDict>>,
-    ) -> PyResult<Self> {
-        let params = merge(&PpItsmcParams::default(), kwargs, "PpItsmc")?;
-        Self::build(py, &arm, params)
-    }
-
-    /// From the `[pp_itsmc]` table of a TOML file (or its top-level keys).
-    #[staticmethod]
-    #[pyo3(signature = (path, arm = None))]
-    fn from_toml(py: Python<'_>, path: PathBuf, arm: Option<PyRef<'_, Arm>>) -> PyResult<Self> {
-        let file = read_params(py, &path, "pp_itsmc", |f| f.pp_itsmc)?;
-        let arm = arm.map(|a| a.clone()).unwrap_or_else(Arm::default_arm);
-        let inner = PpItsmc::new(arm.chain.clone(), file.params.clone())
-            .map_err(|e| file.place(e))
-            .param_err(py)?;
-        Ok(Self::wrap(inner))
-    }
-
     /// The super-twisting gain condition: dict with lhs, rhs, holds, message.
     fn gain_condition<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let g = self.inner.gain_condition();
