@@ -271,6 +271,12 @@ class IkTrajectory:
         wz: float = ...,
     ) -> IkTrajectory:
         """The paper's path through the elbow arm's IK; keywords override eq. 27."""
+    def tabulated(self, dt: float, steps: int) -> IkTrajectory:
+        """The same trajectory tabulated on the grid t_0 = 0, t_{k+1} = t_k + dt
+        (MuJoCo's accumulated d.time), steps + 1 times; bit-identical values."""
+    @property
+    def is_tabulated(self) -> bool:
+        """Whether this trajectory is tabulated."""
     @property
     def dof(self) -> int:
         """Number of joints."""

@@ -161,7 +161,7 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
     cfg = ExperimentConfig.default()
     arm = Arm.default()
     n = arm.dof
-    reference = cfg.trajectory(arm)
+    reference = cfg.trajectory(arm).tabulated(0.001, max(steps, int(round(sweep_seconds / 0.001))))
     effects = cfg.plant_effects(n)
     pp_ctrl = cfg.pp_itsmc(arm)
     nud = userdata_size(n)

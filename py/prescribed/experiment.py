@@ -109,7 +109,9 @@ def run_paper_episodes(
         timestep=float(run["dt"]),
         nuserdata=userdata_size(arm.dof),
     )
-    reference = cfg.trajectory(arm)
+    # Tabulated on the simulation's time grid: one IK evaluation per step,
+    # bit-identical to evaluating it at every call.
+    reference = cfg.trajectory(arm).tabulated(float(run["dt"]), cfg.steps)
     effects = cfg.plant_effects(arm.dof)
     q_ref0, qd_ref0, _ = reference.reference(0.0)
     q0 = q_ref0 + np.asarray(run["q0_offset"], dtype=float)

@@ -56,9 +56,13 @@ impl PyClosedLoop {
             kwargs,
             "ClosedLoop",
         )?;
-        let inner =
-            ClosedLoop::with_config(c, reference.inner.clone(), effects.inner.clone(), config)
-                .param_err(py)?;
+        let inner = ClosedLoop::with_config(
+            c,
+            reference.joint_trajectory(),
+            effects.inner.clone(),
+            config,
+        )
+        .param_err(py)?;
         Ok(PyClosedLoop {
             inner,
             q: vec![0.0; n],

@@ -86,8 +86,8 @@ impl PyExperimentConfig {
 
     /// The reference trajectory of this configuration on `arm`.
     fn trajectory(&self, py: Python<'_>, arm: PyRef<'_, Arm>) -> PyResult<PyIkTrajectory> {
-        Ok(PyIkTrajectory {
-            inner: std::sync::Arc::new(IkTrajectory::new(&arm.chain, self.inner.path).py_err(py)?),
-        })
+        Ok(PyIkTrajectory::from_inner(
+            IkTrajectory::new(&arm.chain, self.inner.path).py_err(py)?,
+        ))
     }
 }

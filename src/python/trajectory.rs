@@ -10,7 +10,7 @@ use super::arm::Arm;
 use super::arrays::{check_finite, finite_number, read_vec, rows_to_py, vec_to_py};
 use super::errors::{BuildErr, IntoPy};
 use super::kwargs::merge;
-use crate::trajectory::{IkTrajectory, JointTrajectory, PaperPath};
+use crate::trajectory::{IkTrajectory, JointTrajectory, PaperPath, Tabulated};
 
 /// Joint-space reference from a Cartesian path; keywords `x0, vx, y0, ay,
 /// wy, z0, az, wz` override eq. 27.
@@ -18,6 +18,25 @@ use crate::trajectory::{IkTrajectory, JointTrajectory, PaperPath};
 #[derive(Clone)]
 pub struct PyIkTrajectory {
     pub(crate) inner: Arc<IkTrajectory>,
+    /// Set by `tabulated()`: the same trajectory precomputed on a time grid.
+    pub(crate) table: Option<Arc<Tabulated>>,
+}
+
+impl PyIkTrajectory {
+    /// The trajectory closed loops run on: the table when there is one.
+    pub(crate) fn joint_trajectory(&self) -> Arc<dyn JointTrajectory> {
+        match &self.table {
+            Some(t) => t.clone(),
+            None => self.inner.clone(),
+        }
+    }
+
+    pub(crate) fn from_inner(inner: IkTrajectory) -> Self {
+        PyIkTrajectory {
+            inner: Arc::new(inner),
+            table: None,
+        }
+    }
 }
 
 pub(crate) type Triple<'py> = (
@@ -41,9 +60,29 @@ impl PyIkTrajectory {
         kwargs: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
         let path = merge(&PaperPath::default(), kwargs, "IkTrajectory")?;
+        Ok(PyIkTrajectory::from_inner(
+            IkTrajectory::new(&arm.chain, path).param_err(py)?,
+        ))
+    }
+
+    /// The same trajectory tabulated at `steps + 1` times of the grid
+    /// `t_0 = 0, t_{k+1} = t_k + dt` (MuJoCo's accumulated `d.time`), shared
+    /// by every closed loop built on it; values are bit-identical to the
+    /// untabulated ones at every time.
+    fn tabulated(&self, py: Python<'_>, dt: f64, steps: usize) -> PyResult<Self> {
+        let table = py
+            .detach(|| Tabulated::new(self.inner.clone(), dt, steps))
+            .param_err(py)?;
         Ok(PyIkTrajectory {
-            inner: Arc::new(IkTrajectory::new(&arm.chain, path).param_err(py)?),
+            inner: self.inner.clone(),
+            table: Some(Arc::new(table)),
         })
+    }
+
+    /// Whether this trajectory is tabulated.
+    #[getter]
+    fn is_tabulated(&self) -> bool {
+        self.table.is_some()
     }
 
     /// Number of joints.

@@ -8,10 +8,12 @@
 pub mod ik;
 pub mod joint;
 pub mod path;
+pub mod tabulated;
 
 pub use ik::{ElbowArm, IkTrajectory};
 pub use joint::SinusoidalTrajectory;
 pub use path::{CartesianPoint, PaperPath};
+pub use tabulated::Tabulated;
 
 use crate::error::Result;
 

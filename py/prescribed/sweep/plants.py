@@ -179,7 +179,9 @@ class Setup:
         self.cfg = cfg
         self.exp = ExperimentConfig.from_toml_str(cfg.experiment_toml, cfg.n)
         self.arm = Arm.from_toml_str(cfg.nominal_toml) if cfg.nominal_toml else Arm.default()
-        self.reference = self.exp.trajectory(self.arm)
+        # Shared by every simulation of the shard, tabulated on the time grid
+        # (bit-identical to evaluating the IK at every step).
+        self.reference = self.exp.trajectory(self.arm).tabulated(float(cfg.dt), int(round(cfg.duration / cfg.dt)) + 1)
         self.pp = self.exp.pp_itsmc(self.arm)
         self.ctrl: dict[str, Itsmc | PpItsmc] = {"itsmc": self.exp.itsmc(self.arm), "pp_itsmc": self.pp}
         run = cfg.experiment["run"]
