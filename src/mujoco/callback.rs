@@ -274,9 +274,12 @@ unsafe fn step_one(cache: &mut Cache, m: *const u8, d: *mut u8) -> Call {
             if !repeat {
                 let slot_cfg = &reg.slots[k];
                 let (q_ref, _, _) = loop_.reference();
+                // Every joint's psi of one envelope shares mu: one exp per step
+                // (eval_decay is eval, bit for bit).
+                let decay = PerformanceFunction::decay(slot_cfg.psi[0].mu(), t);
                 for i in 0..n {
                     e[i] = q[i] - q_ref[i];
-                    psi[i] = slot_cfg.psi[i].eval(t);
+                    psi[i] = slot_cfg.psi[i].eval_decay(decay);
                 }
                 online::record(
                     &mut ud[lay.metrics..lay.total],
