@@ -19,7 +19,7 @@ use prescribed::closed_loop::ClosedLoop;
 use prescribed::control::{Controller, Itsmc, ItsmcParams, PpItsmc, PpItsmcParams};
 use prescribed::model::{SerialChain, Workspace};
 use prescribed::plant::{EffectsConfig, PlantEffects, RigidPlant};
-use prescribed::trajectory::{IkTrajectory, JointTrajectory, PaperPath};
+use prescribed::trajectory::{IkTrajectory, JointTrajectory, PaperPath, Tabulated};
 
 const DT: f64 = 0.001;
 const RECORD: usize = 5_000;
@@ -150,26 +150,40 @@ fn model(c: &mut Criterion) {
 /// loop state saved and restored as in a simulation's userdata.
 fn closed_loop(c: &mut Criterion) {
     let arm = Arc::new(SerialChain::default_arm());
-    let reference = Arc::new(IkTrajectory::new(&arm, PaperPath::default()).unwrap());
+    let ik: Arc<dyn JointTrajectory> =
+        Arc::new(IkTrajectory::new(&arm, PaperPath::default()).unwrap());
+    bench_closed_loop(c, "closed_loop_step", &arm, ik.clone(), ik.clone());
+    // As the in-step path runs it: the reference tabulated on MuJoCo's grid.
+    let tab: Arc<dyn JointTrajectory> = Arc::new(Tabulated::new(ik.clone(), DT, 20_000).unwrap());
+    bench_closed_loop(c, "closed_loop_step_tabulated", &arm, tab, ik);
+}
+
+fn bench_closed_loop(
+    c: &mut Criterion,
+    name: &str,
+    arm: &Arc<SerialChain>,
+    reference: Arc<dyn JointTrajectory>,
+    ik: Arc<dyn JointTrajectory>,
+) {
     let effects = PlantEffects::new(EffectsConfig::default(), 3).unwrap();
     let ctrl = PpItsmc::new(arm.clone(), PpItsmcParams::default()).unwrap();
-    let mut cl = ClosedLoop::new(ctrl.into(), reference.clone(), effects.clone()).unwrap();
+    let mut cl = ClosedLoop::new(ctrl.into(), reference, effects.clone()).unwrap();
     let (mut tau, mut applied) = ([0.0; 3], [0.0; 3]);
     let mut k = 0usize;
     let mut state = cl.state();
-    // Measured states near the path (inside psi_inf), precomputed.
+    // Measured states near the path (inside psi_inf), precomputed, at the
+    // grid times MuJoCo produces (t accumulated by += DT).
+    let mut t = 0.0f64;
     let states: Vec<(f64, [f64; 3], [f64; 3])> = (0..19_000)
-        .map(|j| {
-            let t = j as f64 * DT;
-            let r = reference.eval(t).unwrap();
-            (
-                t,
-                [r.q[0] + 1e-3, r.q[1] - 1e-3, r.q[2] + 5e-4],
-                [r.qd[0], r.qd[1], r.qd[2]],
-            )
+        .map(|_| {
+            let (mut q, mut qd, mut qdd) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+            ik.eval_into(t, &mut q, &mut qd, &mut qdd).unwrap();
+            let sample = (t, [q[0] + 1e-3, q[1] - 1e-3, q[2] + 5e-4], qd);
+            t += DT;
+            sample
         })
         .collect();
-    c.bench_function("closed_loop_step", |b| {
+    c.bench_function(name, |b| {
         b.iter(|| {
             let (t, q, qd) = &states[k];
             cl.set_state(&state).unwrap();

@@ -25,8 +25,61 @@ use crate::performance::{ErrorTransform, PerformanceFunction, TransformedError};
 /// Number of logged signals per joint: s, pi1, v, psi, xi, phi, alpha1..alpha4.
 pub const SIGNALS_PER_JOINT: usize = 10;
 
-/// Blocks of `PpItsmc::next`.
-const NEXT_BLOCKS: usize = 11;
+/// One joint's controller state: the surface and reaching-law integrals, phi,
+/// and the integrands and phi rate of the latest call (the forward-Euler
+/// convention of [`super`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct JointState {
+    i_surface: f64,
+    i_reach: f64,
+    phi: f64,
+    f_surface: f64,
+    f_reach: f64,
+    phi_rate: f64,
+}
+
+impl JointState {
+    /// The fields in the order of the flat state's blocks.
+    fn fields(&self) -> [f64; 6] {
+        [
+            self.i_surface,
+            self.i_reach,
+            self.phi,
+            self.f_surface,
+            self.f_reach,
+            self.phi_rate,
+        ]
+    }
+}
+
+/// One joint's values of the latest call, for the logged signals.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct JointStep {
+    psi: f64,
+    s: f64,
+    phi: f64,
+    gains: [f64; 4],
+    tr: TransformedError,
+}
+
+impl JointStep {
+    /// `[s, pi1, v, psi, xi, phi, alpha1..alpha4]`.
+    fn signals(&self) -> [f64; SIGNALS_PER_JOINT] {
+        let g = self.gains;
+        [
+            self.s,
+            self.tr.pi1,
+            self.tr.v,
+            self.psi,
+            self.tr.xi,
+            self.phi,
+            g[0],
+            g[1],
+            g[2],
+            g[3],
+        ]
+    }
+}
 
 /// PP-ITSMC with its state: surface and reaching-law integrals, phi per joint.
 #[derive(Debug, Clone)]
@@ -40,20 +93,12 @@ pub struct PpItsmc {
     // State (see `state_into` for the flat layout).
     has_prev: bool,
     t_prev: f64,
-    i_surface: Vec<f64>,
-    i_reach: Vec<f64>,
-    phi: Vec<f64>,
-    f_surface: Vec<f64>,
-    f_reach: Vec<f64>,
-    phi_rate: Vec<f64>,
-    // Latest signals, joint-major blocks: [s.., pi1.., v.., psi.., xi.., phi.., a1.., a2.., a3.., a4..].
-    signals: Vec<f64>,
-    // Scratch.
-    tr: Vec<TransformedError>,
-    tr_next: Vec<TransformedError>,
-    // This call's values, joint-major blocks:
-    // [psi.., s.., phi.., i_s.., i_r.., f_s.., f_r.., a1.., a2.., a3.., a4..].
-    next: Vec<f64>,
+    joints: Vec<JointState>,
+    // The latest call's values (the logged signals).
+    last: Vec<JointStep>,
+    // Scratch: this call's state and values, committed only on success.
+    joints_next: Vec<JointState>,
+    last_next: Vec<JointStep>,
     acc: Vec<f64>,
     out: Vec<f64>,
     ws: Workspace,
@@ -77,7 +122,14 @@ impl PpItsmc {
         let psi = (0..n)
             .map(|i| PerformanceFunction::new(params.psi0[i], params.psi_inf[i], params.mu))
             .collect::<Result<Vec<_>>>()?;
-        let phi = params.phi0.clone();
+        let joints = params
+            .phi0
+            .iter()
+            .map(|&phi| JointState {
+                phi,
+                ..Default::default()
+            })
+            .collect();
         Ok(PpItsmc {
             model,
             surface,
@@ -86,16 +138,10 @@ impl PpItsmc {
             psi,
             has_prev: false,
             t_prev: 0.0,
-            i_surface: vec![0.0; n],
-            i_reach: vec![0.0; n],
-            phi,
-            f_surface: vec![0.0; n],
-            f_reach: vec![0.0; n],
-            phi_rate: vec![0.0; n],
-            signals: vec![0.0; SIGNALS_PER_JOINT * n],
-            tr: vec![TransformedError::default(); n],
-            tr_next: vec![TransformedError::default(); n],
-            next: vec![0.0; NEXT_BLOCKS * n],
+            joints,
+            last: vec![JointStep::default(); n],
+            joints_next: vec![JointState::default(); n],
+            last_next: vec![JointStep::default(); n],
             acc: vec![0.0; n],
             out: vec![0.0; n],
             ws: Workspace::new(n),
@@ -139,15 +185,14 @@ impl PpItsmc {
     }
 
     /// The transformation of the latest successful call, per joint.
-    pub fn transformed_errors(&self) -> &[TransformedError] {
-        &self.tr
+    pub fn transformed_errors(&self) -> Vec<TransformedError> {
+        self.last.iter().map(|j| j.tr).collect()
     }
 
     /// One block of the latest signals (0 = s, 1 = pi1, 2 = v, 3 = psi, 4 = xi,
     /// 5 = phi, 6..=9 = alpha1..alpha4), one value per joint.
-    pub fn signal(&self, block: usize) -> &[f64] {
-        let n = self.dof();
-        &self.signals[block * n..(block + 1) * n]
+    pub fn signal(&self, block: usize) -> Vec<f64> {
+        self.last.iter().map(|j| j.signals()[block]).collect()
     }
 }
 
@@ -187,15 +232,18 @@ impl Controller for PpItsmc {
             let p = self.psi[i].eval_decay(decay);
             let e = q[i] - q_ref[i];
             let de = qd[i] - qd_ref[i];
-            self.next[i] = p.psi;
-            self.tr_next[i] = self.transform.apply(i, t, e, de, p)?;
+            let step = &mut self.last_next[i];
+            step.psi = p.psi;
+            step.tr = self.transform.apply(i, t, e, de, p)?;
         }
-        // Pass 2: surface, reaching law, acceleration command.
+        // Pass 2: surface, reaching law, acceleration command, next state.
         for i in 0..n {
-            let te = self.tr_next[i];
-            let i_s = self.i_surface[i] + self.f_surface[i] * dt;
-            let i_r = self.i_reach[i] + self.f_reach[i] * dt;
-            let phi = self.phi[i] + self.phi_rate[i] * dt;
+            let prev = self.joints[i];
+            let step = &mut self.last_next[i];
+            let te = step.tr;
+            let i_s = prev.i_surface + prev.f_surface * dt;
+            let i_r = prev.i_reach + prev.f_reach * dt;
+            let phi = prev.phi + prev.phi_rate * dt;
             let s = self.surface.value(te.pi1, te.dpi1, i_s);
             let g = self.reaching.gains(phi);
             let u_ar = self.reaching.output(s, &g, i_r);
@@ -203,16 +251,17 @@ impl Controller for PpItsmc {
             let f_s = self.surface.integrand(te.pi1, te.dpi1);
             let num = te.dxi * te.theta1 + self.surface.kp * te.dpi1 + f_s + u_ar;
             self.acc[i] = -(num / te.xi + te.theta2 - qdd_ref[i]);
-            let next = &mut self.next;
-            next[n + i] = s;
-            next[2 * n + i] = phi;
-            next[3 * n + i] = i_s;
-            next[4 * n + i] = i_r;
-            next[5 * n + i] = f_s;
-            next[6 * n + i] = self.reaching.integrand(s, &g);
-            for (k, gk) in g.into_iter().enumerate() {
-                next[(7 + k) * n + i] = gk;
-            }
+            step.s = s;
+            step.phi = phi;
+            step.gains = g;
+            self.joints_next[i] = JointState {
+                i_surface: i_s,
+                i_reach: i_r,
+                phi,
+                f_surface: f_s,
+                f_reach: self.reaching.integrand(s, &g),
+                phi_rate: self.reaching.phi_rate(s),
+            };
         }
         self.model.rnea_into(
             &mut self.ws,
@@ -230,41 +279,33 @@ impl Controller for PpItsmc {
             });
         }
         // The new state must be finite too (set_state refuses anything else).
-        if let Some(k) = self.next[n..7 * n].iter().position(|x| !x.is_finite()) {
-            return Err(Error::NonFinite {
-                name: "PP-ITSMC state [s, phi, i_surface, i_reach, f_surface, f_reach]".into(),
-                index: k,
-                value: self.next[n + k],
-            });
+        for (i, (j, step)) in self.joints_next.iter().zip(&self.last_next).enumerate() {
+            let values = j.fields();
+            if !(step.s.is_finite() && values.iter().all(|x| x.is_finite())) {
+                let (name, value) = [
+                    "s",
+                    "i_surface",
+                    "i_reach",
+                    "phi",
+                    "f_surface",
+                    "f_reach",
+                    "phi_rate",
+                ]
+                .into_iter()
+                .zip(std::iter::once(step.s).chain(values))
+                .find(|(_, x)| !x.is_finite())
+                .unwrap_or(("s", step.s));
+                return Err(Error::NonFinite {
+                    name: format!("PP-ITSMC state {name} (joint {})", i + 1),
+                    index: i,
+                    value,
+                });
+            }
         }
         tau.copy_from_slice(&self.out);
-        // Commit: integrals and phi advanced, then this call's integrands stored.
-        for i in 0..n {
-            let te = self.tr_next[i];
-            let psi = self.next[i];
-            let s = self.next[n + i];
-            let phi = self.next[2 * n + i];
-            self.i_surface[i] = self.next[3 * n + i];
-            self.i_reach[i] = self.next[4 * n + i];
-            self.phi[i] = phi;
-            let g = [
-                self.next[7 * n + i],
-                self.next[8 * n + i],
-                self.next[9 * n + i],
-                self.next[10 * n + i],
-            ];
-            self.f_surface[i] = self.next[5 * n + i];
-            self.f_reach[i] = self.next[6 * n + i];
-            self.phi_rate[i] = self.reaching.phi_rate(s);
-            let sig = &mut self.signals;
-            for (block, value) in [s, te.pi1, te.v, psi, te.xi, phi, g[0], g[1], g[2], g[3]]
-                .into_iter()
-                .enumerate()
-            {
-                sig[block * n + i] = value;
-            }
-            self.tr[i] = te;
-        }
+        // Commit: integrals and phi advanced, this call's integrands stored.
+        self.joints.copy_from_slice(&self.joints_next);
+        self.last.copy_from_slice(&self.last_next);
         self.has_prev = true;
         self.t_prev = t;
         Ok(())
@@ -273,20 +314,13 @@ impl Controller for PpItsmc {
     fn reset(&mut self) {
         self.has_prev = false;
         self.t_prev = 0.0;
-        for v in [
-            &mut self.i_surface,
-            &mut self.i_reach,
-            &mut self.f_surface,
-            &mut self.f_reach,
-            &mut self.phi_rate,
-            &mut self.signals,
-        ] {
-            v.iter_mut().for_each(|x| *x = 0.0);
+        for (j, &phi) in self.joints.iter_mut().zip(&self.params.phi0) {
+            *j = JointState {
+                phi,
+                ..Default::default()
+            };
         }
-        self.phi.copy_from_slice(&self.params.phi0);
-        self.tr
-            .iter_mut()
-            .for_each(|x| *x = TransformedError::default());
+        self.last.fill(JointStep::default());
     }
 
     /// `[has_prev, t_prev, i_surface (n), i_reach (n), phi (n), f_surface (n),
@@ -299,18 +333,10 @@ impl Controller for PpItsmc {
         let n = self.dof();
         out[0] = if self.has_prev { 1.0 } else { 0.0 };
         out[1] = self.t_prev;
-        for (k, v) in [
-            &self.i_surface,
-            &self.i_reach,
-            &self.phi,
-            &self.f_surface,
-            &self.f_reach,
-            &self.phi_rate,
-        ]
-        .into_iter()
-        .enumerate()
-        {
-            out[2 + k * n..2 + (k + 1) * n].copy_from_slice(v);
+        for (i, j) in self.joints.iter().enumerate() {
+            for (k, x) in j.fields().into_iter().enumerate() {
+                out[2 + k * n + i] = x;
+            }
         }
     }
 
@@ -339,18 +365,16 @@ impl Controller for PpItsmc {
         }
         self.has_prev = state[0] == 1.0;
         self.t_prev = state[1];
-        for (k, v) in [
-            &mut self.i_surface,
-            &mut self.i_reach,
-            &mut self.phi,
-            &mut self.f_surface,
-            &mut self.f_reach,
-            &mut self.phi_rate,
-        ]
-        .into_iter()
-        .enumerate()
-        {
-            v.copy_from_slice(&state[2 + k * n..2 + (k + 1) * n]);
+        let at = |k: usize, i: usize| state[2 + k * n + i];
+        for (i, j) in self.joints.iter_mut().enumerate() {
+            *j = JointState {
+                i_surface: at(0, i),
+                i_reach: at(1, i),
+                phi: at(2, i),
+                f_surface: at(3, i),
+                f_reach: at(4, i),
+                phi_rate: at(5, i),
+            };
         }
         Ok(())
     }
@@ -377,6 +401,11 @@ impl Controller for PpItsmc {
     }
 
     fn signals_into(&self, out: &mut [f64]) {
-        out[..self.signals.len()].copy_from_slice(&self.signals);
+        let n = self.dof();
+        for (i, j) in self.last.iter().enumerate() {
+            for (block, x) in j.signals().into_iter().enumerate() {
+                out[block * n + i] = x;
+            }
+        }
     }
 }

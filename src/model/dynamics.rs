@@ -15,9 +15,6 @@ use super::rotation;
 #[derive(Debug, Clone)]
 pub struct Workspace {
     rot: Vec<Matrix3<f64>>,
-    omega: Vec<Vector3<f64>>,
-    alpha: Vec<Vector3<f64>>,
-    accel: Vec<Vector3<f64>>,
     force: Vec<Vector3<f64>>,
     moment: Vec<Vector3<f64>>,
 }
@@ -27,9 +24,6 @@ impl Workspace {
     pub fn new(n: usize) -> Self {
         Workspace {
             rot: vec![Matrix3::identity(); n],
-            omega: vec![Vector3::zeros(); n],
-            alpha: vec![Vector3::zeros(); n],
-            accel: vec![Vector3::zeros(); n],
             force: vec![Vector3::zeros(); n],
             moment: vec![Vector3::zeros(); n],
         }
@@ -65,29 +59,33 @@ impl SerialChain {
         } else {
             Vector3::zeros()
         };
+        // The rotations first: they depend on q alone, so their sines and
+        // cosines need not wait for the recursion.
         for i in 0..n {
             let l = &self.data[i];
             let turn = rotation::axis_angle(&l.axis, q[i]);
-            let r = if l.fixed_is_identity {
+            ws.rot[i] = if l.fixed_is_identity {
                 turn
             } else {
                 l.fixed * turn
             };
-            let rt = r.transpose();
+        }
+        for i in 0..n {
+            let l = &self.data[i];
+            let r = ws.rot[i];
             let qdi = qd.map_or(0.0, |v| v[i]);
             let qddi = qdd.map_or(0.0, |v| v[i]);
-            let wp = rt * omega_prev;
-            let omega = wp + l.axis * qdi;
-            let alpha = rt * alpha_prev + l.axis * qddi + wp.cross(&(l.axis * qdi));
-            let accel = rt
-                * (accel_prev
+            // Parent quantities in this link's frame: R^T v without forming R^T.
+            let wp = r.tr_mul(&omega_prev);
+            let spin = l.axis * qdi;
+            let omega = wp + spin;
+            let alpha = r.tr_mul(&alpha_prev) + l.axis * qddi + wp.cross(&spin);
+            let accel = r.tr_mul(
+                &(accel_prev
                     + alpha_prev.cross(&l.origin)
-                    + omega_prev.cross(&omega_prev.cross(&l.origin)));
+                    + omega_prev.cross(&omega_prev.cross(&l.origin))),
+            );
             let acom = accel + alpha.cross(&l.com) + omega.cross(&omega.cross(&l.com));
-            ws.rot[i] = r;
-            ws.omega[i] = omega;
-            ws.alpha[i] = alpha;
-            ws.accel[i] = accel;
             ws.force[i] = acom * l.mass;
             ws.moment[i] = l.inertia * alpha + omega.cross(&(l.inertia * omega));
             omega_prev = omega;
