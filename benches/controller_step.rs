@@ -152,10 +152,20 @@ fn closed_loop(c: &mut Criterion) {
     let arm = Arc::new(SerialChain::default_arm());
     let ik: Arc<dyn JointTrajectory> =
         Arc::new(IkTrajectory::new(&arm, PaperPath::default()).unwrap());
-    bench_closed_loop(c, "closed_loop_step", &arm, ik.clone(), ik.clone());
-    // As the in-step path runs it: the reference tabulated on MuJoCo's grid.
+    let effects = PlantEffects::new(EffectsConfig::default(), 3).unwrap();
+    bench_closed_loop(
+        c,
+        "closed_loop_step",
+        &arm,
+        ik.clone(),
+        effects.clone(),
+        ik.clone(),
+    );
+    // As the in-step path runs it: the reference and the disturbance's time
+    // part tabulated on MuJoCo's grid.
     let tab: Arc<dyn JointTrajectory> = Arc::new(Tabulated::new(ik.clone(), DT, 20_000).unwrap());
-    bench_closed_loop(c, "closed_loop_step_tabulated", &arm, tab, ik);
+    let effects = effects.tabulated(DT, 20_000).unwrap();
+    bench_closed_loop(c, "closed_loop_step_tabulated", &arm, tab, effects, ik);
 }
 
 fn bench_closed_loop(
@@ -163,11 +173,11 @@ fn bench_closed_loop(
     name: &str,
     arm: &Arc<SerialChain>,
     reference: Arc<dyn JointTrajectory>,
+    effects: PlantEffects,
     ik: Arc<dyn JointTrajectory>,
 ) {
-    let effects = PlantEffects::new(EffectsConfig::default(), 3).unwrap();
     let ctrl = PpItsmc::new(arm.clone(), PpItsmcParams::default()).unwrap();
-    let mut cl = ClosedLoop::new(ctrl.into(), reference, effects.clone()).unwrap();
+    let mut cl = ClosedLoop::new(ctrl.into(), reference, effects).unwrap();
     let (mut tau, mut applied) = ([0.0; 3], [0.0; 3]);
     let mut k = 0usize;
     let mut state = cl.state();

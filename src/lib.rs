@@ -10,6 +10,7 @@
 //! - [`control`]: [`control::Itsmc`] (eq. 5, 9) and [`control::PpItsmc`] (eq. 20-24).
 //! - [`plant`]: friction and disturbances the controller never sees; an analytic test plant.
 //! - [`config`], [`episode`]: experiment files and Rust-only closed loops.
+//! - [`time_grid`]: MuJoCo's accumulated time grid, for tables looked up by time.
 //!
 //! The Python extension (`prescribed._core`) is built with the `python` feature.
 
@@ -24,6 +25,7 @@ pub mod error;
 pub mod model;
 pub mod performance;
 pub mod plant;
+pub mod time_grid;
 pub mod trajectory;
 
 #[cfg(feature = "python")]

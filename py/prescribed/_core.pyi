@@ -304,6 +304,12 @@ class PlantEffects:
         disturbance_model: dict[str, Any] = ...,
     ) -> PlantEffects:
         """`dof` joints (default 3); keywords: the `[plant]` TOML keys."""
+    def tabulated(self, dt: float, steps: int) -> PlantEffects:
+        """The same effects with the disturbance's time part tabulated on the
+        grid t_0 = 0, t_{k+1} = t_k + dt (shared, bit-identical values)."""
+    @property
+    def is_tabulated(self) -> bool:
+        """Whether the disturbance's time part is tabulated."""
     @property
     def dof(self) -> int:
         """Number of joints."""

@@ -161,8 +161,9 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
     cfg = ExperimentConfig.default()
     arm = Arm.default()
     n = arm.dof
-    reference = cfg.trajectory(arm).tabulated(0.001, max(steps, int(round(sweep_seconds / 0.001))))
-    effects = cfg.plant_effects(n)
+    grid_steps = max(steps, int(round(sweep_seconds / 0.001)))
+    reference = cfg.trajectory(arm).tabulated(0.001, grid_steps)
+    effects = cfg.plant_effects(n).tabulated(0.001, grid_steps)
     pp_ctrl = cfg.pp_itsmc(arm)
     nud = userdata_size(n)
     model = build_plant_model(PlantParams(mass_scale=1.3), timestep=0.001, nuserdata=nud)

@@ -112,7 +112,8 @@ def run_paper_episodes(
     # Tabulated on the simulation's time grid: one IK evaluation per step,
     # bit-identical to evaluating it at every call.
     reference = cfg.trajectory(arm).tabulated(float(run["dt"]), cfg.steps)
-    effects = cfg.plant_effects(arm.dof)
+    # The disturbance's sines likewise (they depend on t alone).
+    effects = cfg.plant_effects(arm.dof).tabulated(float(run["dt"]), cfg.steps)
     q_ref0, qd_ref0, _ = reference.reference(0.0)
     q0 = q_ref0 + np.asarray(run["q0_offset"], dtype=float)
     qd0 = np.asarray(run["qd0"], dtype=float)

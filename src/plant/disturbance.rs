@@ -88,8 +88,7 @@ impl Disturbance {
     }
 
     /// `tau_d` of every joint into `out`, the same numbers as [`Self::torque`]
-    /// per joint; each distinct frequency's sine is computed once (the
-    /// paper's twelve terms have four frequencies).
+    /// per joint: [`Self::time_part_into`] then [`Self::torques_from_time_part`].
     pub fn torques_into(
         &self,
         t: f64,
@@ -98,11 +97,19 @@ impl Disturbance {
         freq_scale: f64,
         out: &mut [f64],
     ) {
+        self.time_part_into(t, freq_scale, out);
+        self.torques_from_time_part(q, amp_scale, out);
+    }
+
+    /// The sums of sinusoids `sum_k A_ik sin(w_ik freq_scale t)` of every
+    /// joint into `out`, unscaled; each distinct frequency's sine is computed
+    /// once (the paper's twelve terms have four frequencies).
+    pub fn time_part_into(&self, t: f64, freq_scale: f64, out: &mut [f64]) {
         const CACHE: usize = 16;
         let mut args = [0.0f64; CACHE];
         let mut sines = [0.0f64; CACHE];
         let mut used = 0;
-        for (i, o) in out.iter_mut().enumerate().take(q.len()) {
+        for (i, o) in out.iter_mut().enumerate().take(self.state_gain.len()) {
             let mut sum = 0.0;
             for (a, w) in self.amplitudes[i].iter().zip(&self.frequencies[i]) {
                 let x = w * freq_scale * t;
@@ -123,7 +130,16 @@ impl Disturbance {
                 };
                 sum += a * s;
             }
-            *o = amp_scale * (sum + self.state_gain[i] * sig(q[i], self.state_exponent));
+            *o = sum;
+        }
+    }
+
+    /// `tau_d` from the time part in `out` (as [`Self::time_part_into`] wrote
+    /// it, or a table of it), in place: `amp_scale (sum_i + c_i [q_i]^p)`.
+    #[inline]
+    pub fn torques_from_time_part(&self, q: &[f64], amp_scale: f64, out: &mut [f64]) {
+        for (i, o) in out.iter_mut().enumerate().take(q.len()) {
+            *o = amp_scale * (*o + self.state_gain[i] * sig(q[i], self.state_exponent));
         }
     }
 }

@@ -4,7 +4,10 @@
 
 use serde::{Deserialize, Serialize};
 
+use std::sync::Arc;
+
 use super::disturbance::Disturbance;
+use super::disturbance_table::DisturbanceTable;
 use super::friction::Friction;
 use crate::error::{rule, Error, Result};
 
@@ -54,12 +57,25 @@ impl EffectsConfig {
 }
 
 /// Validated plant effects for an arm of `n` joints.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct PlantEffects {
     config: EffectsConfig,
     friction: Friction,
     disturbance: Disturbance,
     n: usize,
+    /// The disturbance's time part on a time grid, set by [`Self::tabulated`].
+    table: Option<Arc<DisturbanceTable>>,
+}
+
+/// Equal configurations are equal effects, tabulated or not (the table only
+/// caches values the configuration determines).
+impl PartialEq for PlantEffects {
+    fn eq(&self, other: &Self) -> bool {
+        self.config == other.config
+            && self.friction == other.friction
+            && self.disturbance == other.disturbance
+            && self.n == other.n
+    }
 }
 
 impl PlantEffects {
@@ -92,6 +108,7 @@ impl PlantEffects {
             friction,
             disturbance,
             n,
+            table: None,
         })
     }
 
@@ -131,10 +148,48 @@ impl PlantEffects {
         }
     }
 
+    /// The same effects with the disturbance's time part tabulated at
+    /// `steps + 1` times of the grid `t_0 = 0, t_{k+1} = t_k + dt` (MuJoCo's
+    /// accumulated `d.time`), shared with every effects tabulated on the same
+    /// grid with the same disturbance and frequency scale. Values are
+    /// bit-identical to the untabulated ones at every time.
+    /// With the disturbance off there is nothing to tabulate: a copy.
+    pub fn tabulated(&self, dt: f64, steps: usize) -> Result<PlantEffects> {
+        if !self.config.disturbance {
+            crate::time_grid::TimeGrid::validate(dt, steps)?;
+            return Ok(self.clone());
+        }
+        let table =
+            DisturbanceTable::shared(&self.disturbance, self.config.frequency_scale, dt, steps)?;
+        debug_assert!(table.tabulates(&self.disturbance, self.config.frequency_scale));
+        Ok(PlantEffects {
+            table: Some(table),
+            ..self.clone()
+        })
+    }
+
+    /// Whether the disturbance's time part is tabulated (never when the
+    /// disturbance is off).
+    pub fn is_tabulated(&self) -> bool {
+        self.table.is_some()
+    }
+
     /// The applied generalised force `-(f_r + tau_d)` into `out` (length n).
     #[inline]
     pub fn applied_into(&self, t: f64, q: &[f64], qd: &[f64], out: &mut [f64]) {
-        if self.config.disturbance {
+        let hit = if self.config.disturbance {
+            self.table.as_ref().and_then(|tab| tab.at(t))
+        } else {
+            None
+        };
+        if let Some(time_part) = hit {
+            out[..self.n].copy_from_slice(time_part);
+            self.disturbance.torques_from_time_part(
+                &q[..self.n],
+                self.config.disturbance_scale,
+                &mut out[..self.n],
+            );
+        } else if self.config.disturbance {
             self.disturbance.torques_into(
                 t,
                 &q[..self.n],
@@ -147,6 +202,60 @@ impl PlantEffects {
         }
         for i in 0..self.n {
             out[i] = -(self.friction_torque(i, qd[i]) + out[i]);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tabulated_effects_apply_the_same_force_bit_for_bit() {
+        let configs = [
+            EffectsConfig::default(),
+            EffectsConfig {
+                disturbance_scale: 2.5,
+                frequency_scale: 0.7,
+                friction_scale: 0.3,
+                ..Default::default()
+            },
+            EffectsConfig {
+                friction: false,
+                ..Default::default()
+            },
+            EffectsConfig::none(),
+        ];
+        for config in configs {
+            let plain = PlantEffects::new(config.clone(), 3).unwrap();
+            let tab = plain.tabulated(0.001, 2000).unwrap();
+            assert_eq!(tab.is_tabulated(), config.disturbance);
+            assert_eq!(tab, plain);
+            let (mut a, mut b) = ([0.0; 3], [0.0; 3]);
+            let mut t = 0.0f64;
+            for k in 0..2100 {
+                let q = [0.4 * (t * 3.0).sin(), -1.2 + 0.01 * t, -0.0];
+                let qd = [0.0, 1e-3 * k as f64, -0.5];
+                // grid times (hits, then past the end) and off-grid times (misses)
+                for time in [t, t + 1e-7] {
+                    plain.applied_into(time, &q, &qd, &mut a);
+                    tab.applied_into(time, &q, &qd, &mut b);
+                    for i in 0..3 {
+                        assert_eq!(a[i].to_bits(), b[i].to_bits(), "t = {time}, joint {i}");
+                    }
+                }
+                t += 0.001;
+            }
+        }
+    }
+
+    #[test]
+    fn tabulated_refuses_a_bad_grid() {
+        for config in [EffectsConfig::default(), EffectsConfig::none()] {
+            let e = PlantEffects::new(config, 3).unwrap();
+            assert!(e.tabulated(0.0, 10).is_err());
+            assert!(e.tabulated(f64::INFINITY, 10).is_err());
+            assert!(e.tabulated(0.001, crate::time_grid::MAX_STEPS + 1).is_err());
         }
     }
 }

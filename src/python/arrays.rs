@@ -22,9 +22,55 @@ fn describe(obj: &Bound<'_, PyAny>) -> String {
         .unwrap_or_else(|_| "?".into())
 }
 
+/// A 1-D native-endian float64 numpy array, read from its object struct:
+/// data pointer, length, stride in bytes and flags. This is the hot path's
+/// check (one type check and a few field reads); anything else goes to the
+/// slow paths, which give the messages.
+struct RawF64 {
+    data: *mut u8,
+    len: usize,
+    stride: isize,
+    flags: std::ffi::c_int,
+}
+
+fn raw_f64(obj: &Bound<'_, PyAny>) -> Option<RawF64> {
+    let arr = obj.cast::<PyUntypedArray>().ok()?;
+    let raw = arr.as_array_ptr();
+    // SAFETY: `arr` is a live ndarray; reading its struct fields with the GIL held.
+    unsafe {
+        if (*raw).fields.nd != 1 {
+            return None;
+        }
+        let dtype = arr.dtype();
+        if dtype.num() != numpy::npyffi::NPY_TYPES::NPY_DOUBLE as std::ffi::c_int
+            || dtype.is_native_byteorder() != Some(true)
+        {
+            return None;
+        }
+        Some(RawF64 {
+            data: (*raw).fields.data as *mut u8,
+            len: *(*raw).fields.dimensions as usize,
+            stride: *(*raw).fields.strides,
+            flags: (*raw).fields.flags,
+        })
+    }
+}
+
 /// Reads a length-`n` vector into `buf`.
 pub(crate) fn read_into(name: &str, obj: &Bound<'_, PyAny>, buf: &mut [f64]) -> PyResult<()> {
     let n = buf.len();
+    if let Some(raw) = raw_f64(obj) {
+        if raw.len == n {
+            for (i, b) in buf.iter_mut().enumerate() {
+                // SAFETY: i < len and the stride is numpy's for this array;
+                // unaligned reads, since numpy allows misaligned float64 arrays.
+                *b = unsafe {
+                    std::ptr::read_unaligned(raw.data.offset(raw.stride * i as isize) as *const f64)
+                };
+            }
+            return Ok(());
+        }
+    }
     if let Ok(arr) = obj.cast::<PyArray1<f64>>() {
         if arr.len() != n {
             return Err(input_error(format!(
@@ -134,6 +180,19 @@ pub(crate) fn repr(obj: &Bound<'_, PyAny>) -> String {
     }
 }
 
+/// A whole-number parameter in `0..=max` (an int or a numpy integer, not a
+/// bool), refused with a `ParameterError` naming it.
+pub(crate) fn count(name: &str, obj: &Bound<'_, PyAny>, max: usize) -> PyResult<usize> {
+    let ok = !obj.is_instance_of::<pyo3::types::PyBool>();
+    match obj.extract::<i64>() {
+        Ok(k) if ok && k >= 0 && (k as u64) <= max as u64 => Ok(k as usize),
+        _ => Err(super::errors::parameter_error(format!(
+            "invalid parameter `{name}` = {}: must be an integer in [0, {max}]",
+            repr(obj)
+        ))),
+    }
+}
+
 /// A scalar input that must be a finite number (e.g. the time `t`).
 pub(crate) fn finite_number(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<f64> {
     let x = number(name, obj)?;
@@ -184,6 +243,16 @@ pub(crate) fn with_out<R>(
     n: usize,
     f: impl FnOnce(&mut [f64]) -> PyResult<R>,
 ) -> PyResult<R> {
+    use numpy::npyffi::flags::{NPY_ARRAY_ALIGNED, NPY_ARRAY_C_CONTIGUOUS, NPY_ARRAY_WRITEABLE};
+    if let Some(raw) = raw_f64(obj) {
+        let want = NPY_ARRAY_ALIGNED | NPY_ARRAY_C_CONTIGUOUS | NPY_ARRAY_WRITEABLE;
+        if raw.len == n && raw.flags & want == want {
+            // SAFETY: contiguous, aligned, writeable, length n, GIL held, no
+            // other Rust borrow.
+            let slice = unsafe { std::slice::from_raw_parts_mut(raw.data as *mut f64, n) };
+            return f(slice);
+        }
+    }
     let arr = match obj.cast::<PyArray1<f64>>() {
         Ok(a) => a,
         Err(_) => {
@@ -227,6 +296,13 @@ pub(crate) fn with_out<R>(
 /// [`with_out`], so their extents are `len * itemsize` bytes from the data
 /// pointer). Two outputs in one buffer would be two `&mut` to one memory.
 pub(crate) fn overlap(a: &Bound<'_, PyAny>, b: &Bound<'_, PyAny>) -> bool {
+    if let (Some(x), Some(y)) = (raw_f64(a), raw_f64(b)) {
+        if x.stride == 8 && y.stride == 8 {
+            let (a0, b0) = (x.data as usize, y.data as usize);
+            let (a1, b1) = (a0 + 8 * x.len, b0 + 8 * y.len);
+            return a0 < b1 && b0 < a1;
+        }
+    }
     let extent = |o: &Bound<'_, PyAny>| -> Option<(usize, usize)> {
         let arr = o.cast::<PyUntypedArray>().ok()?;
         // SAFETY: reading the data pointer field of a live array object.

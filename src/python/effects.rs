@@ -77,6 +77,36 @@ impl PyPlantEffects {
         Self::from_config(py, cfg, dof)
     }
 
+    /// The same effects with the disturbance's time part tabulated at
+    /// `steps + 1` times of the grid `t_0 = 0, t_{k+1} = t_k + dt` (MuJoCo's
+    /// accumulated `d.time`), shared by every effects with the same
+    /// disturbance and frequency scale on that grid; values are bit-identical
+    /// to the untabulated ones at every time.
+    fn tabulated(
+        &self,
+        py: Python<'_>,
+        dt: &Bound<'_, PyAny>,
+        steps: &Bound<'_, PyAny>,
+    ) -> PyResult<Self> {
+        let dt = super::arrays::number("dt", dt)?;
+        let steps = super::arrays::count("steps", steps, crate::time_grid::MAX_STEPS)?;
+        let inner = py
+            .detach(|| self.inner.tabulated(dt, steps))
+            .param_err(py)?;
+        Ok(PyPlantEffects {
+            inner,
+            q: self.q.clone(),
+            qd: self.qd.clone(),
+        })
+    }
+
+    /// Whether the disturbance's time part is tabulated (never when the
+    /// disturbance is off).
+    #[getter]
+    fn is_tabulated(&self) -> bool {
+        self.inner.is_tabulated()
+    }
+
     /// Number of joints.
     #[getter]
     fn dof(&self) -> usize {

@@ -69,7 +69,14 @@ impl PyIkTrajectory {
     /// `t_0 = 0, t_{k+1} = t_k + dt` (MuJoCo's accumulated `d.time`), shared
     /// by every closed loop built on it; values are bit-identical to the
     /// untabulated ones at every time.
-    fn tabulated(&self, py: Python<'_>, dt: f64, steps: usize) -> PyResult<Self> {
+    fn tabulated(
+        &self,
+        py: Python<'_>,
+        dt: &Bound<'_, PyAny>,
+        steps: &Bound<'_, PyAny>,
+    ) -> PyResult<Self> {
+        let dt = super::arrays::number("dt", dt)?;
+        let steps = super::arrays::count("steps", steps, crate::time_grid::MAX_STEPS)?;
         let table = py
             .detach(|| Tabulated::new(self.inner.clone(), dt, steps))
             .param_err(py)?;

@@ -10,62 +10,48 @@
 use std::sync::Arc;
 
 use super::JointTrajectory;
-use crate::error::{rule, Error, Result};
+use crate::error::Result;
+use crate::time_grid::TimeGrid;
+pub use crate::time_grid::MAX_STEPS;
 
 /// Precomputed `(q_d, q_d', q_d'')` on an accumulated time grid.
 pub struct Tabulated {
     inner: Arc<dyn JointTrajectory>,
-    dt: f64,
-    times: Vec<f64>,
+    grid: TimeGrid,
     values: Vec<f64>,
 }
 
 impl std::fmt::Debug for Tabulated {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Tabulated")
-            .field("dt", &self.dt)
-            .field("steps", &self.times.len())
+            .field("dt", &self.grid.dt())
+            .field("steps", &self.grid.times().len())
             .finish()
     }
 }
 
-/// Upper bound on the table length (about 240 MB for 3 joints).
-pub const MAX_STEPS: usize = 10_000_000;
-
 impl Tabulated {
     /// Tabulates `inner` at `steps + 1` grid times of step `dt`.
     pub fn new(inner: Arc<dyn JointTrajectory>, dt: f64, steps: usize) -> Result<Self> {
-        rule::positive("dt", dt)?;
-        if steps > MAX_STEPS {
-            return Err(Error::invalid(
-                "steps",
-                steps,
-                &format!("must be <= {MAX_STEPS}"),
-            ));
-        }
+        let grid = TimeGrid::new(dt, steps)?;
         let n = inner.dof();
-        let mut times = Vec::with_capacity(steps + 1);
-        let mut values = vec![0.0; (steps + 1) * 3 * n];
-        let mut t = 0.0f64;
-        for k in 0..=steps {
+        let mut values = vec![0.0; grid.times().len() * 3 * n];
+        for (k, &t) in grid.times().iter().enumerate() {
             let row = &mut values[k * 3 * n..(k + 1) * 3 * n];
             let (q, rest) = row.split_at_mut(n);
             let (qd, qdd) = rest.split_at_mut(n);
             inner.eval_into(t, q, qd, qdd)?;
-            times.push(t);
-            t += dt;
         }
         Ok(Tabulated {
             inner,
-            dt,
-            times,
+            grid,
             values,
         })
     }
 
     /// The grid step.
     pub fn dt(&self) -> f64 {
-        self.dt
+        self.grid.dt()
     }
 }
 
@@ -76,17 +62,13 @@ impl JointTrajectory for Tabulated {
 
     #[inline]
     fn eval_into(&self, t: f64, q: &mut [f64], qd: &mut [f64], qdd: &mut [f64]) -> Result<()> {
-        let k = (t / self.dt).round();
-        if k >= 0.0 && k < self.times.len() as f64 {
-            let k = k as usize;
-            if self.times[k].to_bits() == t.to_bits() {
-                let n = self.dof();
-                let row = &self.values[k * 3 * n..(k + 1) * 3 * n];
-                q[..n].copy_from_slice(&row[..n]);
-                qd[..n].copy_from_slice(&row[n..2 * n]);
-                qdd[..n].copy_from_slice(&row[2 * n..]);
-                return Ok(());
-            }
+        if let Some(k) = self.grid.index(t) {
+            let n = self.dof();
+            let row = &self.values[k * 3 * n..(k + 1) * 3 * n];
+            q[..n].copy_from_slice(&row[..n]);
+            qd[..n].copy_from_slice(&row[n..2 * n]);
+            qdd[..n].copy_from_slice(&row[2 * n..]);
+            return Ok(());
         }
         self.inner.eval_into(t, q, qd, qdd)
     }

@@ -1137,3 +1137,46 @@ def test_closed_loop_state_round_trip(arm, traj):
     loop.reset()
     q0, qd0 = _on_reference(traj, 0.0)
     loop.step(0.0, q0, qd0, a2, b2)
+
+
+# -- tables on MuJoCo's time grid ------------------------------------------------
+
+
+def _mujoco_times(dt: float, steps: int) -> list[float]:
+    """d.time as MuJoCo accumulates it, from a real MjData."""
+    m = mujoco.MjModel.from_xml_string(f'<mujoco><option timestep="{dt!r}"/><worldbody/></mujoco>')
+    d = mujoco.MjData(m)
+    times = []
+    for _ in range(steps + 1):
+        times.append(d.time)
+        mujoco.mj_step(m, d)
+    return times
+
+
+def test_tabulated_reference_and_effects_are_bit_identical(arm):
+    cfg = pp.ExperimentConfig.default()
+    traj = cfg.trajectory(arm)
+    tab = traj.tabulated(0.001, 1500)
+    assert tab.is_tabulated and not traj.is_tabulated
+    for kw in [{}, {"frequency_scale": 0.6, "disturbance_scale": 2.0}, {"disturbance": False}]:
+        eff = pp.PlantEffects(3, **kw)
+        eff_tab = eff.tabulated(0.001, 1500)
+        assert eff_tab.is_tabulated == kw.get("disturbance", True)
+        assert eff_tab.to_toml() == eff.to_toml()
+        q = np.array([0.3, -1.1, -0.0])
+        qd = np.array([0.0, 0.2, -0.4])
+        # grid hits (MuJoCo's own times, past the table's end too) and misses
+        for t in _mujoco_times(0.001, 1600)[::7] + [0.0105, 1.2345678]:
+            a, b = eff.applied(t, q, qd), eff_tab.applied(t, q, qd)
+            assert a.tobytes() == b.tobytes(), t
+            for x, y in zip(traj.reference(t), tab.reference(t)):
+                assert x.tobytes() == y.tobytes(), t
+
+
+@pytest.mark.parametrize("dt, steps", [(0.0, 10), (-1e-3, 10), (math.nan, 10), (math.inf, 10), ("0.001", 10),
+                                       (1e-3, -1), (1e-3, True), (1e-3, 1.5), (1e-3, 10**8), (1e-3, "10")])
+def test_tabulated_refuses_bad_grids(arm, dt, steps):
+    traj = pp.ExperimentConfig.default().trajectory(arm)
+    for obj in (traj, pp.PlantEffects(3), pp.PlantEffects(3, disturbance=False)):
+        with pytest.raises(ValueError):
+            obj.tabulated(dt, steps)

@@ -181,7 +181,12 @@ class Setup:
         self.arm = Arm.from_toml_str(cfg.nominal_toml) if cfg.nominal_toml else Arm.default()
         # Shared by every simulation of the shard, tabulated on the time grid
         # (bit-identical to evaluating the IK at every step).
-        self.reference = self.exp.trajectory(self.arm).tabulated(float(cfg.dt), int(round(cfg.duration / cfg.dt)) + 1)
+        self.steps = int(round(cfg.duration / cfg.dt)) + 1
+        self.reference = self.exp.trajectory(self.arm).tabulated(float(cfg.dt), self.steps)
+        # The disturbance's sines too, when every sample shares one frequency
+        # scale (tables are shared by equal ones; one table per sample would
+        # cost memory for little).
+        self.tabulate_effects = not cfg.param("frequency_scale").varied
         self.pp = self.exp.pp_itsmc(self.arm)
         self.ctrl: dict[str, Itsmc | PpItsmc] = {"itsmc": self.exp.itsmc(self.arm), "pp_itsmc": self.pp}
         run = cfg.experiment["run"]
@@ -190,8 +195,10 @@ class Setup:
         self.qd0 = np.asarray(run["qd0"], dtype=float)
 
     def loop(self, s: Sample, controller: str) -> ClosedLoop:
-        return ClosedLoop(self.ctrl[controller], self.reference, plant_effects(self.cfg, s),
-                          **loop_options(self.cfg, s))
+        effects = plant_effects(self.cfg, s)
+        if self.tabulate_effects:
+            effects = effects.tabulated(float(self.cfg.dt), self.steps)
+        return ClosedLoop(self.ctrl[controller], self.reference, effects, **loop_options(self.cfg, s))
 
 
 def controllers(cfg: SweepConfig) -> tuple[str, ...]:
