@@ -110,10 +110,39 @@ enum Call {
     Uninitialised,
 }
 
+/// A thread's clone of one slot's loop and the flat state it holds.
+#[derive(Clone)]
+struct HeldLoop {
+    closed_loop: ClosedLoop,
+    /// The loop's state as `state_into` writes it, or empty when unknown:
+    /// a userdata state equal to it bit for bit needs no restore.
+    held: Vec<f64>,
+}
+
+impl HeldLoop {
+    /// Makes the loop hold `state`; skips the (validating) restore when it
+    /// already does, which is every step of a simulation stepped in a row.
+    fn restore(&mut self, state: &[f64]) -> crate::error::Result<()> {
+        let same = self.held.len() == state.len()
+            && self
+                .held
+                .iter()
+                .zip(state)
+                .all(|(a, b)| a.to_bits() == b.to_bits());
+        if same {
+            return Ok(());
+        }
+        self.held.clear();
+        self.closed_loop.set_state(state)?;
+        self.held.extend_from_slice(state);
+        Ok(())
+    }
+}
+
 struct Cache {
     generation: u64,
     registry: Option<Arc<Registry>>,
-    loops: Vec<Option<ClosedLoop>>,
+    loops: Vec<Option<HeldLoop>>,
     tau: Vec<f64>,
     applied: Vec<f64>,
     q: Vec<f64>,
@@ -247,19 +276,26 @@ unsafe fn step_one(cache: &mut Cache, m: *const u8, d: *mut u8) -> Call {
         applied_out.fill(0.0);
         return Call::Done;
     }
-    let loop_ = loops[k].get_or_insert_with(|| reg.slots[k].closed_loop.clone());
+    let held = loops[k].get_or_insert_with(|| HeldLoop {
+        closed_loop: reg.slots[k].closed_loop.clone(),
+        held: Vec::new(),
+    });
     let sl = lay.state_len;
-    let s_len = loop_.state_len();
+    let s_len = held.closed_loop.state_len();
     // The state before this call: the saved previous one on a repeat at the same t.
     let from = if repeat { lay.previous } else { lay.state };
     if !repeat {
         ud.copy_within(lay.state..lay.state + sl, lay.previous);
     }
-    if s_len > sl || loop_.set_state(&ud[from..from + s_len]).is_err() {
+    if s_len > sl || held.restore(&ud[from..from + s_len]).is_err() {
         ud[slot::STATUS] = status::ERROR;
         ud[slot::EXIT_T] = t;
         return Call::Done;
     }
+    // Whatever happens next changes the loop's state or fails: known again
+    // only once written below.
+    held.held.clear();
+    let loop_ = &mut held.closed_loop;
     q.copy_from_slice(std::slice::from_raw_parts(dv.qpos, n));
     qd.copy_from_slice(std::slice::from_raw_parts(dv.qvel, n));
     match loop_.step(t, q, qd, tau, applied) {
@@ -267,6 +303,8 @@ unsafe fn step_one(cache: &mut Cache, m: *const u8, d: *mut u8) -> Call {
             ctrl.copy_from_slice(tau);
             applied_out.copy_from_slice(applied);
             loop_.state_into(&mut ud[lay.state..lay.state + s_len]);
+            held.held
+                .extend_from_slice(&ud[lay.state..lay.state + s_len]);
             let c = loop_.controller();
             let g = c.signal_blocks().len() * n;
             c.signals_into(&mut ud[lay.signals..lay.signals + g]);

@@ -234,3 +234,51 @@ def test_repeated_forward_at_the_same_time_is_idempotent(setup):
         runs.append((d.qpos.copy(), d.userdata.copy()))
     np.testing.assert_array_equal(runs[0][0], runs[1][0])
     np.testing.assert_array_equal(runs[0][1], runs[1][1])
+
+
+def test_interleaved_simulations_and_an_edited_userdata_state(setup):
+    """Each step restores the simulation's state from its userdata: two
+    simulations of one slot stepped in turn on one thread run as if alone,
+    and a state edited in userdata between steps is the one continued from."""
+    cfg, arm, ref, eff, env, q0, qd0 = setup
+    m = build_plant_model(PlantParams(mass_scale=1.3), timestep=0.001, nuserdata=userdata_size(3))
+    off = pp._core.instep_layout(3)["blocks"]["state"][0]
+    phi = slice(off + 8, off + 11)  # PP-ITSMC state: has_prev, t_prev, i_s (3), i_r (3), phi (3), ...
+
+    def in_step(starts, edit_at=None):
+        loop = pp.ClosedLoop(cfg.pp_itsmc(arm), ref, eff)
+        ds = [mujoco.MjData(m) for _ in starts]
+        with InStep([loop], env) as ins:
+            for d, q in zip(ds, starts):
+                d.userdata[:] = ins.initial_userdata([0])[0]
+                d.qpos[:] = q
+            for k in range(300):
+                if k == edit_at:
+                    for d in ds:
+                        d.userdata[phi] += 0.5
+                for d in ds:
+                    mujoco.mj_step(m, d)
+            ins.check()
+        return [(d.qpos.copy(), d.userdata.copy()) for d in ds]
+
+    starts = [q0, q0 + 0.01]
+    together = in_step(starts)
+    for j, q in enumerate(starts):
+        alone = in_step([q])[0]
+        np.testing.assert_array_equal(together[j][0], alone[0])
+        np.testing.assert_array_equal(together[j][1], alone[1])
+
+    # the edit, against the Python-driven loop given the same edit through set_state
+    edited = in_step([q0], edit_at=100)[0]
+    loop = pp.ClosedLoop(cfg.pp_itsmc(arm), ref, eff)
+    d = mujoco.MjData(m)
+    d.qpos[:] = q0
+    for k in range(300):
+        if k == 100:
+            s = loop.state()
+            s[8:11] += 0.5
+            loop.set_state(s)
+        loop.step(d.time, d.qpos, d.qvel, d.ctrl, d.qfrc_applied)
+        mujoco.mj_step(m, d)
+    np.testing.assert_array_equal(edited[0], d.qpos)
+    assert not np.array_equal(edited[0], in_step([q0])[0][0]), "the edit must change the run"
