@@ -50,8 +50,17 @@ impl SerialChain {
         tau: &mut [f64],
     ) {
         let n = self.dof();
-        debug_assert!(q.len() == n && tau.len() == n);
+        assert!(
+            q.len() == n && tau.len() == n,
+            "rnea_into: slices of length dof()"
+        );
+        let qd = qd.map(|v| &v[..n]);
+        let qdd = qdd.map(|v| &v[..n]);
         ws.ensure(n);
+        let data = &self.data[..n];
+        let rot = &mut ws.rot[..n];
+        let force = &mut ws.force[..n];
+        let moment = &mut ws.moment[..n];
         let mut omega_prev = Vector3::zeros();
         let mut alpha_prev = Vector3::zeros();
         let mut accel_prev = if with_gravity {
@@ -61,18 +70,19 @@ impl SerialChain {
         };
         // The rotations first: they depend on q alone, so their sines and
         // cosines need not wait for the recursion.
-        for i in 0..n {
-            let l = &self.data[i];
-            let turn = rotation::axis_angle(&l.axis, q[i]);
-            ws.rot[i] = if l.fixed_is_identity {
+        for ((l, r), &qi) in data.iter().zip(rot.iter_mut()).zip(q) {
+            let turn = rotation::axis_angle(&l.axis, qi);
+            *r = if l.fixed_is_identity {
                 turn
             } else {
                 l.fixed * turn
             };
         }
+        // Forward: velocities and accelerations of each link in its frame, and
+        // the force and moment about its joint that its own motion needs.
         for i in 0..n {
-            let l = &self.data[i];
-            let r = ws.rot[i];
+            let l = &data[i];
+            let r = &rot[i];
             let qdi = qd.map_or(0.0, |v| v[i]);
             let qddi = qdd.map_or(0.0, |v| v[i]);
             // Parent quantities in this link's frame: R^T v without forming R^T.
@@ -86,25 +96,27 @@ impl SerialChain {
                     + omega_prev.cross(&omega_prev.cross(&l.origin))),
             );
             let acom = accel + alpha.cross(&l.com) + omega.cross(&omega.cross(&l.com));
-            ws.force[i] = acom * l.mass;
-            ws.moment[i] = l.inertia * alpha + omega.cross(&(l.inertia * omega));
+            let f = acom * l.mass;
+            force[i] = f;
+            moment[i] = l.inertia * alpha + omega.cross(&(l.inertia * omega)) + l.com.cross(&f);
             omega_prev = omega;
             alpha_prev = alpha;
             accel_prev = accel;
         }
+        // Backward: each link carries what its children need.
         let mut f_child = Vector3::zeros();
         let mut n_child = Vector3::zeros();
         for i in (0..n).rev() {
-            let l = &self.data[i];
+            let l = &data[i];
             let (f_c, n_c) = if i + 1 < n {
-                let rc = ws.rot[i + 1];
+                let rc = &rot[i + 1];
                 let fc = rc * f_child;
-                (fc, rc * n_child + self.data[i + 1].origin.cross(&fc))
+                (fc, rc * n_child + data[i + 1].origin.cross(&fc))
             } else {
                 (Vector3::zeros(), Vector3::zeros())
             };
-            let f = ws.force[i] + f_c;
-            let m = ws.moment[i] + l.com.cross(&ws.force[i]) + n_c;
+            let f = force[i] + f_c;
+            let m = moment[i] + n_c;
             tau[i] = l.axis.dot(&m);
             f_child = f;
             n_child = m;
