@@ -415,8 +415,11 @@ def instep_callback_address() -> int:
 def instep_layout(n: int, max_delay: int = 0) -> dict[str, Any]:
     """The userdata layout for `n` joints: total, magic, blocks, header."""
 
-def instep_install(loops: list[ClosedLoop], envelopes: list[PpItsmc], transient: float) -> int:
-    """Installs `loops` (one slot each); raises if one is installed already."""
+def instep_install(
+    loops: list[ClosedLoop], envelopes: list[PpItsmc], transient: float, signals: bool = True
+) -> int:
+    """Installs `loops` (one slot each); `signals`: log the controller's
+    signals into userdata at every step. Raises if one is installed already."""
 
 def instep_uninstall() -> bool:
     """Withdraws the configuration; False if none was installed."""

@@ -115,7 +115,8 @@ def run_batch(
             for name in _RECORD
         }
         records["time"] = np.full((nsim, steps), np.nan)
-    with InStep(loops, envelope, transient) as ins:
+    # Signals are only read from recorded userdata.
+    with InStep(loops, envelope, transient, signals=record) as ins:
         b.reset(stage=int(mujoco.mjtStage.mjSTAGE_NONE))
         qpos, qvel, ud = b.bind("qpos"), b.bind("qvel"), b.bind("userdata")
         qpos[:] = q0

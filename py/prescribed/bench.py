@@ -10,12 +10,18 @@ Rows (µs per simulation step, and the ratio to the bare native loop):
   PP-ITSMC, reference and plant effects) writing into ``d.ctrl`` and
   ``d.qfrc_applied`` before each ``mj_step``;
 - ``native closed loop``: the C loop with the Rust controller inside MuJoCo's
-  step (``mjcb_control``), one simulation;
+  step (``mjcb_control``), one simulation, its state and online metrics in
+  userdata (no per-step signal logging, as in a sweep);
 - ``numpy controller loop``: the Python loop with the same PP-ITSMC law written
   in numpy (its RNEA too);
 - ``sweep, no control`` / ``sweep, controlled``: ``nsim`` perturbed plants
   (masses x U(0.8, 1.2)) on every core with ``mujoco.batch``, without and
   with the in-step controller (one controller state per simulation).
+
+The rows compared with each other run in interleaved rounds (each round runs
+each row once; a row's figure is its best round), so a slow spell of the
+shared machine does not favour one row. The reference and the disturbance's
+sines are tabulated on the time grid, as every run of the project does.
 """
 
 from __future__ import annotations
@@ -25,7 +31,7 @@ import os
 import platform
 import time
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Optional
 
 import mujoco
 import mujoco.batch as mjbatch
@@ -38,16 +44,6 @@ from .mjcf import PlantParams
 from .plant import MujocoPlant, build_plant_model
 
 __all__ = ["run_bench", "numpy_pp_itsmc_step"]
-
-
-def _best(fn: Callable[[], None], repeats: int) -> float:
-    """Best wall time of ``repeats`` runs, seconds (least disturbed by noise)."""
-    best = float("inf")
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
 
 
 class _NumpyPpItsmc:
@@ -156,6 +152,25 @@ def numpy_pp_itsmc_step(arm: Arm, params: dict) -> _NumpyPpItsmc:
     return _NumpyPpItsmc(arm, params)
 
 
+def _timed(fn: Callable[[], Optional[float]]) -> float:
+    """Wall time of ``fn()``, seconds; ``fn`` may return its own (timing only
+    its stepping, not a set-up such as installing the callback)."""
+    t0 = time.perf_counter()
+    own = fn()
+    return own if own is not None else time.perf_counter() - t0
+
+
+def _interleaved(rows: dict[str, Callable[[], Optional[float]]], repeats: int) -> dict[str, float]:
+    """Best wall time of each row over ``repeats`` rounds, every round running
+    every row once: a slow spell of the shared machine hits all rows alike,
+    so ratios within the run stay fair."""
+    best = {name: float("inf") for name in rows}
+    for _ in range(repeats):
+        for name, fn in rows.items():
+            best[name] = min(best[name], _timed(fn))
+    return best
+
+
 def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, repeats: int = 3,
               out: str | Path = "results/bench.json", seed: int = 0) -> dict:
     cfg = ExperimentConfig.default()
@@ -170,22 +185,18 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
     q_ref0, _, _ = reference.reference(0.0)
     q0 = q_ref0 + np.array([0.2, -0.1, 0.15])
     qd0 = np.zeros(n)
-    rows: dict[str, float] = {}
 
     def reset(d):
         mujoco.mj_resetData(model, d)
         d.qpos[:] = q0
         d.qvel[:] = qd0
 
-    # bare native
     b1 = mjbatch.Batch(model, 1, nthread=1)
 
     def bare_native():
         b1.reset(stage=0)
         b1.bind("qpos")[:] = q0
         b1.step(nstep=steps)
-
-    rows["bare native"] = _best(bare_native, repeats) / steps
 
     d = mujoco.MjData(model)
 
@@ -194,8 +205,6 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
         step = mujoco.mj_step
         for _ in range(steps):
             step(model, d)
-
-    rows["bare python"] = _best(bare_python, repeats) / steps
 
     loop = ClosedLoop(pp_ctrl, reference, effects)
 
@@ -209,28 +218,27 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
             st(d.time, qpos, qvel, ctrl, qfrc)
             mj(model, d)
 
-    rows["python-driven closed loop"] = _best(python_driven, repeats) / steps
-
-    with InStep([loop], pp_ctrl, 2.0) as ins:
-        ud0 = ins.initial_userdata([0])
-
-        def native_closed():
-            b1.reset(stage=0)
-            b1.bind("qpos")[:] = q0
-            b1.bind("userdata")[:, : ud0.shape[1]] = ud0
-            b1.step(nstep=steps)
-
-        rows["native closed loop"] = _best(native_closed, repeats) / steps
-        ins.check()
+    def in_step(batch: mjbatch.Batch, nstep: int, slots: list[int]) -> float:
+        """Steps ``batch`` with the controller inside MuJoCo's step (no signal
+        logging, as in a sweep; state and online metrics in userdata); the
+        installation is not timed, the stepping is."""
+        with InStep([loop], pp_ctrl, 2.0, signals=False) as ins:
+            ud0 = ins.initial_userdata(slots)
+            batch.reset(stage=0)
+            batch.bind("qpos")[:] = q0
+            batch.bind("userdata")[:, : ud0.shape[1]] = ud0
+            t0 = time.perf_counter()
+            batch.step(nstep=nstep)
+            elapsed = time.perf_counter() - t0
+            ins.check()
+        return elapsed
 
     import tomllib
 
     params = tomllib.loads(cfg.to_toml())["pp_itsmc"]
-    npc = numpy_pp_itsmc_step(arm, params)
     nsteps_np = max(steps // 10, 200)
 
     def numpy_loop():
-        nonlocal npc
         reset(d)
         npc = numpy_pp_itsmc_step(arm, params)
         for _ in range(nsteps_np):
@@ -240,7 +248,14 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
             effects.applied_into(t, d.qpos, d.qvel, d.qfrc_applied)
             mujoco.mj_step(model, d)
 
-    rows["numpy controller loop"] = _best(numpy_loop, repeats) / nsteps_np
+    single = _interleaved({
+        "bare native": bare_native,
+        "bare python": bare_python,
+        "python-driven closed loop": python_driven,
+        "native closed loop": lambda: in_step(b1, steps, [0]),
+    }, repeats)
+    rows: dict[str, float] = {k: v / steps for k, v in single.items()}
+    rows["numpy controller loop"] = _interleaved({"numpy": numpy_loop}, repeats)["numpy"] / nsteps_np
 
     # The control law alone: one PP-ITSMC step (nominal model included) in
     # numpy and in Rust called from Python, at the same advancing states.
@@ -261,10 +276,10 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
         for a in args:
             c.torque_into(*a, out)
 
-    law_rows = {
-        "PP-ITSMC step, numpy (per call)": _best(law_numpy, repeats) / ncalls,
-        "PP-ITSMC step, Rust from Python (per call)": _best(law_rust, repeats) / ncalls,
-    }
+    law_rows = {k: v / ncalls for k, v in _interleaved({
+        "PP-ITSMC step, numpy (per call)": law_numpy,
+        "PP-ITSMC step, Rust from Python (per call)": law_rust,
+    }, repeats).items()}
 
     # sweep of perturbed plants
     rng = np.random.default_rng(seed)
@@ -283,18 +298,11 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
         bs.bind("qpos")[:] = q0
         bs.step(nstep=sweep_steps)
 
-    rows["sweep, no control (per sim-step)"] = _best(sweep_bare, repeats) / (sweep_steps * nsim)
-    with InStep([loop], pp_ctrl, 2.0) as ins:
-        udn = ins.initial_userdata([0] * nsim)
-
-        def sweep_ctrl():
-            bs.reset(stage=0)
-            bs.bind("qpos")[:] = q0
-            bs.bind("userdata")[:, : udn.shape[1]] = udn
-            bs.step(nstep=sweep_steps)
-
-        rows["sweep, controlled (per sim-step)"] = _best(sweep_ctrl, repeats) / (sweep_steps * nsim)
-        ins.check()
+    sweep = _interleaved({
+        "sweep, no control (per sim-step)": sweep_bare,
+        "sweep, controlled (per sim-step)": lambda: in_step(bs, sweep_steps, [0] * nsim),
+    }, repeats)
+    rows.update({k: v / (sweep_steps * nsim) for k, v in sweep.items()})
 
     base = rows["bare native"]
     sweep_base = rows["sweep, no control (per sim-step)"]
@@ -309,7 +317,7 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
         "nsim": nsim,
         "sweep_seconds": sweep_seconds,
         "repeats": repeats,
-        "timing": "best of repeats, wall clock",
+        "timing": "best of repeats, wall clock; the rows compared with each other run in interleaved rounds",
         "plant_build_seconds_for_sweep": build_s,
         "rows": table,
         "control_law": [

@@ -79,7 +79,10 @@ class InStep:
     ``loops`` are :class:`prescribed.ClosedLoop` objects, one per *slot*; a
     simulation runs the slot written in its userdata (:meth:`initial_userdata`).
     ``envelope`` is the PP-ITSMC whose psi(t) and psi_inf the online metrics
-    use (one for all, or one per slot).
+    use (one for all, or one per slot). ``signals``: write the controller's
+    signals (s, pi1, psi, phi, ...) into userdata at every step, for logs;
+    without them a step does less, and the state, torque and online metrics
+    are the same.
     """
 
     def __init__(
@@ -87,8 +90,10 @@ class InStep:
         loops: Sequence[ClosedLoop],
         envelope: PpItsmc | Sequence[PpItsmc],
         transient: float = 2.0,
+        signals: bool = True,
     ) -> None:
         self.loops = list(loops)
+        self.signals = bool(signals)
         self.envelopes = [envelope] if isinstance(envelope, PpItsmc) else list(envelope)
         self.transient = float(transient)
         self.n = self.loops[0].dof if self.loops else 0
@@ -101,7 +106,7 @@ class InStep:
             _core.instep_check_version(mujoco.mj_version())
             if mujoco.get_mjcb_control() is not None:
                 raise InStepError("another mjcb_control callback is installed; refusing to replace it")
-            _core.instep_install(self.loops, self.envelopes, self.transient)
+            _core.instep_install(self.loops, self.envelopes, self.transient, self.signals)
             try:
                 self._fn = _CALLBACK_TYPE(_core.instep_callback_address())
                 mujoco.set_mjcb_control(self._fn)

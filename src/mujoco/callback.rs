@@ -45,6 +45,9 @@ pub struct Registry {
     pub layout: Layout,
     /// The configured loops.
     pub slots: Vec<Slot>,
+    /// Whether each step writes the controller's signals into userdata
+    /// (logging); the state, torque and metrics are written regardless.
+    pub signals: bool,
     /// Metric settings.
     pub settings: MetricSettings,
 }
@@ -305,9 +308,11 @@ unsafe fn step_one(cache: &mut Cache, m: *const u8, d: *mut u8) -> Call {
             loop_.state_into(&mut ud[lay.state..lay.state + s_len]);
             held.held
                 .extend_from_slice(&ud[lay.state..lay.state + s_len]);
-            let c = loop_.controller();
-            let g = c.signal_blocks().len() * n;
-            c.signals_into(&mut ud[lay.signals..lay.signals + g]);
+            if reg.signals {
+                let c = loop_.controller();
+                let g = c.signal_blocks().len() * n;
+                c.signals_into(&mut ud[lay.signals..lay.signals + g]);
+            }
             ud[lay.tau..lay.tau + n].copy_from_slice(tau);
             if !repeat {
                 let slot_cfg = &reg.slots[k];

@@ -68,14 +68,16 @@ pub fn instep_layout(py: Python<'_>, n: usize, max_delay: usize) -> PyResult<Bou
 }
 
 /// Installs `loops` (one slot each). `envelopes` gives, per slot or once for
-/// all, the PP-ITSMC whose psi and band the metrics use. Raises if one is
-/// installed already.
+/// all, the PP-ITSMC whose psi and band the metrics use. `signals`: write
+/// the controller's signals into userdata at every step (for logs). Raises if
+/// one is installed already.
 #[pyfunction]
-#[pyo3(signature = (loops, envelopes, transient))]
+#[pyo3(signature = (loops, envelopes, transient, signals = true))]
 pub fn instep_install(
     loops: &Bound<'_, PyList>,
     envelopes: &Bound<'_, PyList>,
     transient: f64,
+    signals: bool,
 ) -> PyResult<u64> {
     if !(transient.is_finite() && transient >= 0.0) {
         return Err(input_error(format!(
@@ -134,6 +136,7 @@ pub fn instep_install(
         n,
         layout: Layout::new(n, max_delay),
         slots,
+        signals,
         settings: MetricSettings {
             transient,
             delta_l,

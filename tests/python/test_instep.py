@@ -282,3 +282,25 @@ def test_interleaved_simulations_and_an_edited_userdata_state(setup):
         mujoco.mj_step(m, d)
     np.testing.assert_array_equal(edited[0], d.qpos)
     assert not np.array_equal(edited[0], in_step([q0])[0][0]), "the edit must change the run"
+
+
+def test_without_signals_only_the_signal_block_differs(setup):
+    cfg, arm, ref, eff, env, q0, qd0 = setup
+    m = build_plant_model(PlantParams(mass_scale=1.3), timestep=0.001, nuserdata=userdata_size(3))
+    lay = pp._core.instep_layout(3)
+    s0, length = lay["blocks"]["signals"]
+    s1 = s0 + length
+    runs = {}
+    for signals in (True, False):
+        d = mujoco.MjData(m)
+        with InStep([pp.ClosedLoop(cfg.pp_itsmc(arm), ref, eff)], env, signals=signals) as ins:
+            d.userdata[:] = ins.initial_userdata([0])[0]
+            d.qpos[:] = q0
+            for _ in range(500):
+                mujoco.mj_step(m, d)
+            ins.check()
+        runs[signals] = (d.qpos.copy(), d.userdata.copy())
+    np.testing.assert_array_equal(runs[True][0], runs[False][0])
+    with_sig, without = runs[True][1], runs[False][1]
+    np.testing.assert_array_equal(np.delete(with_sig, np.s_[s0:s1]), np.delete(without, np.s_[s0:s1]))
+    assert np.all(without[s0:s1] == 0.0) and np.any(with_sig[s0:s1] != 0.0)
