@@ -304,8 +304,8 @@ impl Controller for PpItsmc {
         }
         tau.copy_from_slice(&self.out);
         // Commit: integrals and phi advanced, this call's integrands stored.
-        self.joints.copy_from_slice(&self.joints_next);
-        self.last.copy_from_slice(&self.last_next);
+        std::mem::swap(&mut self.joints, &mut self.joints_next);
+        std::mem::swap(&mut self.last, &mut self.last_next);
         self.has_prev = true;
         self.t_prev = t;
         Ok(())
