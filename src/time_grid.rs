@@ -58,14 +58,14 @@ impl TimeGrid {
     /// `k` such that `t` is `t_k` bit for bit, if any.
     #[inline]
     pub fn index(&self, t: f64) -> Option<usize> {
-        let k = (t / self.dt).round();
-        if k >= 0.0 && k < self.times.len() as f64 {
-            let k = k as usize;
-            if self.times[k].to_bits() == t.to_bits() {
-                return Some(k);
-            }
+        // The nearest k by truncating t/dt + 1/2 (no libm `round` call); a
+        // negative or NaN t saturates to 0 and then fails the bit comparison
+        // unless it is t_0 itself. A k off by one would only cost a miss.
+        let k = (t / self.dt + 0.5) as usize;
+        match self.times.get(k) {
+            Some(tk) if tk.to_bits() == t.to_bits() => Some(k),
+            _ => None,
         }
-        None
     }
 }
 

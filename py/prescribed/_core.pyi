@@ -373,6 +373,18 @@ class ClosedLoop:
         torque limit, control period in steps with zero-order hold, noise seed)."""
     def step(self, t: float, q: _Vector, qd: _Vector, tau_out: _F64Array, applied_out: _F64Array) -> None:
         """One step at `t`: torque into `tau_out`, -(f_r + tau_d) into `applied_out`."""
+    def bind(self, data: Any) -> None:
+        """Binds the loop to `data` (as many joints): `step_bound()` reads
+        data.time, data.qpos, data.qvel and writes data.ctrl and
+        data.qfrc_applied in place. Keeps `data` alive until unbind()."""
+    def unbind(self) -> None:
+        """Forgets the bound MjData."""
+    @property
+    def is_bound(self) -> bool:
+        """Whether an MjData is bound."""
+    def step_bound(self) -> None:
+        """step(data.time, data.qpos, data.qvel, data.ctrl, data.qfrc_applied)
+        on the bound MjData, bit for bit."""
     def reference(self) -> _Triple:
         """The reference of the latest step: (q_d, q_d', q_d'')."""
     def signals(self) -> dict[str, _F64Array]:

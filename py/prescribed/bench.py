@@ -9,6 +9,9 @@ Rows (µs per simulation step, and the ratio to the bare native loop):
 - ``python-driven closed loop``: the same loop with ``ClosedLoop.step`` (Rust
   PP-ITSMC, reference and plant effects) writing into ``d.ctrl`` and
   ``d.qfrc_applied`` before each ``mj_step``;
+- ``python-driven, bound MjData``: the same loop with ``ClosedLoop.step_bound``
+  on an MjData bound once (``loop.bind(d)``): no arguments to convert, the
+  same numbers;
 - ``native closed loop``: the C loop with the Rust controller inside MuJoCo's
   step (``mjcb_control``), one simulation, its state and online metrics in
   userdata (no per-step signal logging, as in a sweep);
@@ -218,6 +221,18 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
             st(d.time, qpos, qvel, ctrl, qfrc)
             mj(model, d)
 
+    bound_loop = ClosedLoop(pp_ctrl, reference, effects)
+    bound_loop.bind(d)
+
+    def python_driven_bound():
+        reset(d)
+        bound_loop.reset()
+        st = bound_loop.step_bound
+        mj = mujoco.mj_step
+        for _ in range(steps):
+            st()
+            mj(model, d)
+
     def in_step(batch: mjbatch.Batch, nstep: int, slots: list[int]) -> float:
         """Steps ``batch`` with the controller inside MuJoCo's step (no signal
         logging, as in a sweep; state and online metrics in userdata); the
@@ -252,6 +267,7 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
         "bare native": bare_native,
         "bare python": bare_python,
         "python-driven closed loop": python_driven,
+        "python-driven, bound MjData": python_driven_bound,
         "native closed loop": lambda: in_step(b1, steps, [0]),
     }, repeats)
     rows: dict[str, float] = {k: v / steps for k, v in single.items()}

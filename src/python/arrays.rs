@@ -56,6 +56,19 @@ fn raw_f64(obj: &Bound<'_, PyAny>) -> Option<RawF64> {
     }
 }
 
+/// The buffer of a C-contiguous, aligned 1-D float64 array: (data pointer,
+/// length, writeable); `None` for anything else.
+pub(crate) fn contiguous_f64(obj: &Bound<'_, PyAny>) -> Option<(*mut f64, usize, bool)> {
+    use numpy::npyffi::flags::{NPY_ARRAY_ALIGNED, NPY_ARRAY_C_CONTIGUOUS, NPY_ARRAY_WRITEABLE};
+    let raw = raw_f64(obj)?;
+    let want = NPY_ARRAY_ALIGNED | NPY_ARRAY_C_CONTIGUOUS;
+    (raw.flags & want == want).then_some((
+        raw.data as *mut f64,
+        raw.len,
+        raw.flags & NPY_ARRAY_WRITEABLE != 0,
+    ))
+}
+
 /// Reads a length-`n` vector into `buf`.
 pub(crate) fn read_into(name: &str, obj: &Bound<'_, PyAny>, buf: &mut [f64]) -> PyResult<()> {
     let n = buf.len();

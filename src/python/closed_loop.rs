@@ -6,13 +6,14 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use super::arrays::{number, overlap, read_into, read_vec, vec_to_py, with_out};
+use super::arrays::{contiguous_f64, number, overlap, read_into, read_vec, vec_to_py, with_out};
 use super::controller::{signals_dict, PyItsmc, PyPpItsmc};
 use super::effects::PyPlantEffects;
-use super::errors::{input_error, BuildErr, IntoPy};
+use super::errors::{input_error, BuildErr, ConfigError, IntoPy};
 use super::trajectory::{PyIkTrajectory, Triple};
 use crate::closed_loop::ClosedLoop;
 use crate::control::{AnyController, Controller};
+use crate::mujoco::layout::{self, DataView};
 
 /// One simulation's control loop. The controller is copied in (with its
 /// current state); the copy's state lives here.
@@ -21,8 +22,77 @@ pub struct PyClosedLoop {
     pub(crate) inner: ClosedLoop,
     q: Vec<f64>,
     qd: Vec<f64>,
-    tau: Vec<f64>,
-    applied: Vec<f64>,
+    binding: Option<Binding>,
+}
+
+/// A `mujoco.MjData` the loop reads and writes in place (see `bind`).
+struct Binding {
+    /// Keeps the MjData, hence the memory `view` points into, alive.
+    _data: Py<PyAny>,
+    view: DataView,
+}
+
+// SAFETY: the pointers are only dereferenced with the GIL held, by the
+// thread that holds `&mut PyClosedLoop`; the MjData they point into is kept
+// alive by `_data`.
+unsafe impl Send for Binding {}
+unsafe impl Sync for Binding {}
+
+/// The `mujoco.MjData` behind `data`, checked: MuJoCo's version against the
+/// headers the offsets come from, and every pointer read through those
+/// offsets against the array numpy reports for it.
+fn bind_data(data: &Bound<'_, PyAny>, n: usize) -> PyResult<DataView> {
+    let py = data.py();
+    let mujoco = py.import("mujoco")?;
+    let is_data = data.is_instance(&mujoco.getattr("MjData")?)?;
+    if !is_data {
+        return Err(input_error(format!(
+            "`data` must be a mujoco.MjData, got {}",
+            data.get_type().name()?
+        )));
+    }
+    let running: i32 = mujoco.getattr("mj_version")?.call0()?.extract()?;
+    layout::check_version(running).map_err(ConfigError::new_err)?;
+    let address: usize = data.getattr("_address")?.extract()?;
+    if address == 0 {
+        return Err(input_error("`data` has no mjData behind it".into()));
+    }
+    // SAFETY: `address` is the live mjData of `data`, of the header version.
+    let view = unsafe { layout::data_view(address as *mut u8) };
+    for (name, ptr, output) in [
+        ("qpos", view.qpos, false),
+        ("qvel", view.qvel, false),
+        ("ctrl", view.ctrl, true),
+        ("qfrc_applied", view.qfrc_applied, true),
+    ] {
+        let arr = data.getattr(name)?;
+        let len = arr.len()?;
+        if len != n {
+            return Err(input_error(format!(
+                "`data.{name}` has {len} entries, the loop has {n} joints"
+            )));
+        }
+        if !same_buffer(&arr, ptr, output) {
+            return Err(input_error(format!(
+                "`data.{name}` is not where this build's MuJoCo {} headers put it",
+                layout::header_version()
+            )));
+        }
+    }
+    let t: f64 = data.getattr("time")?.extract()?;
+    // SAFETY: as above.
+    if unsafe { *view.time }.to_bits() != t.to_bits() {
+        return Err(input_error(
+            "`data.time` is not where this build's MuJoCo headers put it".into(),
+        ));
+    }
+    Ok(view)
+}
+
+/// Whether `arr` is a C-contiguous float64 array starting at `ptr`
+/// (and writeable if `output`).
+fn same_buffer(arr: &Bound<'_, PyAny>, ptr: *mut f64, output: bool) -> bool {
+    matches!(contiguous_f64(arr), Some((p, _, w)) if p == ptr && (w || !output))
 }
 
 pub(crate) fn any_controller(obj: &Bound<'_, PyAny>) -> PyResult<AnyController> {
@@ -67,8 +137,7 @@ impl PyClosedLoop {
             inner,
             q: vec![0.0; n],
             qd: vec![0.0; n],
-            tau: vec![0.0; n],
-            applied: vec![0.0; n],
+            binding: None,
         })
     }
 
@@ -93,16 +162,68 @@ impl PyClosedLoop {
         read_into("q", q, &mut self.q)?;
         read_into("qd", qd, &mut self.qd)?;
         let n = self.inner.dof();
+        // Straight into the outputs: ClosedLoop::step writes them only once
+        // nothing can fail any more, and q, qd were copied out first.
         with_out("tau_out", tau_out, n, |tau| {
             with_out("applied_out", applied_out, n, |applied| {
                 self.inner
-                    .step(t, &self.q, &self.qd, &mut self.tau, &mut self.applied)
-                    .py_err(py)?;
-                tau.copy_from_slice(&self.tau);
-                applied.copy_from_slice(&self.applied);
-                Ok(())
+                    .step(t, &self.q, &self.qd, tau, applied)
+                    .py_err(py)
             })
         })
+    }
+
+    /// Binds the loop to `data`, a `mujoco.MjData` of as many joints:
+    /// `step_bound()` then reads `data.time`, `data.qpos`, `data.qvel` and
+    /// writes `data.ctrl`, `data.qfrc_applied` in place, with no arguments to
+    /// convert. The loop keeps `data` alive until `unbind()` or a new `bind`.
+    fn bind(&mut self, data: &Bound<'_, PyAny>) -> PyResult<()> {
+        let view = bind_data(data, self.inner.dof())?;
+        self.binding = Some(Binding {
+            _data: data.clone().unbind(),
+            view,
+        });
+        Ok(())
+    }
+
+    /// Forgets the bound MjData.
+    fn unbind(&mut self) {
+        self.binding = None;
+    }
+
+    /// Whether an MjData is bound.
+    #[getter]
+    fn is_bound(&self) -> bool {
+        self.binding.is_some()
+    }
+
+    /// `step(data.time, data.qpos, data.qvel, data.ctrl, data.qfrc_applied)`
+    /// on the bound MjData, the same numbers bit for bit.
+    fn step_bound(&mut self, py: Python<'_>) -> PyResult<()> {
+        let Some(b) = &self.binding else {
+            return Err(input_error(
+                "no MjData is bound: call bind(data) first".into(),
+            ));
+        };
+        let v = b.view;
+        let n = self.inner.dof();
+        // SAFETY: the MjData is alive (held by the binding) and was checked
+        // at bind to have n-long qpos, qvel, ctrl, qfrc_applied at these
+        // pointers; the GIL is held and no other Rust reference to them exists.
+        let (t, ctrl, applied) = unsafe {
+            self.q
+                .copy_from_slice(std::slice::from_raw_parts(v.qpos, n));
+            self.qd
+                .copy_from_slice(std::slice::from_raw_parts(v.qvel, n));
+            (
+                *v.time,
+                std::slice::from_raw_parts_mut(v.ctrl, n),
+                std::slice::from_raw_parts_mut(v.qfrc_applied, n),
+            )
+        };
+        self.inner
+            .step(t, &self.q, &self.qd, ctrl, applied)
+            .py_err(py)
     }
 
     /// The reference of the latest step: (q_d, q_d', q_d'').

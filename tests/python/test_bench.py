@@ -12,6 +12,7 @@ ROWS = [
     "bare native",
     "bare python",
     "python-driven closed loop",
+    "python-driven, bound MjData",
     "native closed loop",
     "numpy controller loop",
     "sweep, no control (per sim-step)",

@@ -304,3 +304,69 @@ def test_without_signals_only_the_signal_block_differs(setup):
     with_sig, without = runs[True][1], runs[False][1]
     np.testing.assert_array_equal(np.delete(with_sig, np.s_[s0:s1]), np.delete(without, np.s_[s0:s1]))
     assert np.all(without[s0:s1] == 0.0) and np.any(with_sig[s0:s1] != 0.0)
+
+
+# -- ClosedLoop.bind / step_bound: the Python-driven loop on MjData in place --
+
+
+def test_step_bound_equals_step_bit_for_bit(setup):
+    cfg, arm, ref, eff, env, q0, qd0 = setup
+    m = build_plant_model(PlantParams(mass_scale=1.3), timestep=0.001)
+    logs = []
+    for bound in (False, True):
+        loop = pp.ClosedLoop(cfg.pp_itsmc(arm), ref, eff, noise_q=1e-5, seed=2)
+        d = mujoco.MjData(m)
+        d.qpos[:] = q0
+        if bound:
+            loop.bind(d)
+            assert loop.is_bound
+        rows = []
+        for _ in range(1500):
+            if bound:
+                loop.step_bound()
+            else:
+                loop.step(d.time, d.qpos, d.qvel, d.ctrl, d.qfrc_applied)
+            mujoco.mj_step(m, d)
+            rows.append(np.concatenate([[d.time], d.qpos, d.ctrl, d.qfrc_applied]))
+        logs.append(np.array(rows))
+    np.testing.assert_array_equal(logs[0], logs[1])
+
+
+def test_bind_refuses_what_it_cannot_use(setup):
+    cfg, arm, ref, eff, env, q0, qd0 = setup
+    loop = pp.ClosedLoop(cfg.pp_itsmc(arm), ref, eff)
+    with pytest.raises(pp.InputError, match="no MjData is bound"):
+        loop.step_bound()
+    two = mujoco.MjModel.from_xml_string(
+        "<mujoco><worldbody><body><joint name='a' type='hinge'/><geom size='.1'/>"
+        "<body><joint name='b' type='hinge'/><geom size='.1'/></body></body></worldbody>"
+        "<actuator><motor joint='a'/><motor joint='b'/></actuator></mujoco>"
+    )
+    for bad in (3, None, "data", np.zeros(3), mujoco.MjModel, two):
+        with pytest.raises(pp.InputError, match="must be a mujoco.MjData"):
+            loop.bind(bad)
+    with pytest.raises(pp.InputError, match="qpos` has 2 entries"):
+        loop.bind(mujoco.MjData(two))
+    assert not loop.is_bound
+
+
+def test_bound_data_stays_alive_and_unbind_releases_it(setup):
+    import gc
+    import weakref
+
+    cfg, arm, ref, eff, env, q0, qd0 = setup
+    m = build_plant_model(timestep=0.001)
+    loop = pp.ClosedLoop(cfg.pp_itsmc(arm), ref, eff)
+    d = mujoco.MjData(m)
+    d.qpos[:] = q0
+    loop.bind(d)
+    ctrl = d.ctrl
+    alive = weakref.ref(d)
+    del d
+    gc.collect()
+    loop.step_bound()  # the MjData is still there
+    assert np.all(np.isfinite(ctrl)) and np.any(ctrl != 0.0)
+    loop.unbind()
+    assert not loop.is_bound
+    gc.collect()
+    assert alive() is None
