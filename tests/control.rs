@@ -785,9 +785,14 @@ fn state_round_trip_reproduces_the_torque_sequence_and_reset_restarts() {
     }
     let mut pp = PpItsmc::new(default_arm(), PpItsmcParams::default()).unwrap();
     let mut st = pp.state();
-    st[2 + 2 * 3 + 1] = -0.1;
-    let err = pp.set_state(&st).unwrap_err().to_string();
-    assert!(err.contains("phi[1]"), "{err}");
+    for phi in [-0.1, 0.0, -0.0] {
+        st[2 + 2 * 3 + 1] = phi;
+        let err = pp.set_state(&st).unwrap_err().to_string();
+        assert!(
+            err.contains("phi[1]") && err.contains("must be > 0"),
+            "{err}"
+        );
+    }
 }
 
 #[test]

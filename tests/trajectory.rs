@@ -178,13 +178,22 @@ fn unreachable_and_singular_points_are_errors_never_nan() {
         x0: 3.0,
         ..PaperPath::default()
     };
-    match IkTrajectory::new(&chain, far).unwrap().eval(0.0) {
+    match IkTrajectory::new(&chain, far) {
         Err(Error::Unreachable { t, x, .. }) => {
             assert_eq!(t, 0.0);
             assert_eq!(x, 3.0);
         }
-        other => panic!("x0 = 3 should be unreachable, got {other:?}"),
+        other => panic!("x0 = 3 should be refused as unreachable, got {other:?}"),
     }
+    // Reachable at the start, out of reach later: the evaluation says so.
+    let leaving = PaperPath {
+        x0: 1.0,
+        vx: 0.1,
+        ..PaperPath::default()
+    };
+    let traj = IkTrajectory::new(&chain, leaving).unwrap();
+    assert!(traj.eval(0.0).is_ok());
+    assert!(matches!(traj.eval(5.0), Err(Error::Unreachable { t, .. }) if t == 5.0));
     // A point too close to the shoulder is unreachable too only if l2 != l3;
     // the default arm can fold, so check the inner bound with an uneven arm.
     let a = arm();
@@ -205,8 +214,7 @@ fn unreachable_and_singular_points_are_errors_never_nan() {
         (0.0, 1.2, 0.45, "stretched along y"),
         (0.6, 0.0, 0.45 + 0.6 * 3f64.sqrt(), "stretched upwards"),
     ] {
-        let traj = IkTrajectory::new(&chain, static_path(x, y, z)).unwrap();
-        match traj.eval(0.0) {
+        match IkTrajectory::new(&chain, static_path(x, y, z)) {
             Err(Error::Singular { .. }) | Err(Error::Unreachable { .. }) => {}
             other => panic!("{what}: expected Singular or Unreachable, got {other:?}"),
         }
@@ -230,7 +238,11 @@ fn unreachable_and_singular_points_are_errors_never_nan() {
                 ..PaperPath::default()
             },
         ] {
-            let traj = IkTrajectory::new(&chain, p).unwrap();
+            let traj = match IkTrajectory::new(&chain, p) {
+                Ok(traj) => traj,
+                Err(Error::Singular { .. }) | Err(Error::Unreachable { .. }) => continue,
+                Err(e) => panic!("eps = {eps}: {e}"),
+            };
             for t in [0.0, 0.3, 1.0] {
                 if let Ok(r) = traj.eval(t) {
                     let all = r.q.iter().chain(&r.qd).chain(&r.qdd);

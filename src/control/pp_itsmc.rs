@@ -356,11 +356,12 @@ impl Controller for PpItsmc {
                 "must be 0 or 1",
             ));
         }
-        if let Some(k) = state[2 + 2 * n..2 + 3 * n].iter().position(|&p| p < 0.0) {
+        // phi starts at phi0 > 0 (a parameter) and never decreases (eq. 24).
+        if let Some(k) = state[2 + 2 * n..2 + 3 * n].iter().position(|&p| p <= 0.0) {
             return Err(Error::invalid(
                 &format!("state phi[{k}]"),
                 state[2 + 2 * n + k],
-                "must be >= 0",
+                "must be > 0 (phi starts at phi0 > 0 and never decreases)",
             ));
         }
         self.has_prev = state[0] == 1.0;

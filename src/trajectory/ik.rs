@@ -165,12 +165,18 @@ pub struct IkTrajectory {
 
 impl IkTrajectory {
     /// The path of eq. 27 (or another [`PaperPath`]) on the elbow arm `chain`.
+    /// A path whose start (t = 0) is out of reach or singular is refused
+    /// here; later points are checked at each evaluation (the path of eq. 27
+    /// drifts along x, so no finite check covers every t).
     pub fn new(chain: &SerialChain, path: PaperPath) -> Result<Self> {
         path.validate()?;
-        Ok(IkTrajectory {
+        let traj = IkTrajectory {
             arm: ElbowArm::from_chain(chain)?,
             path,
-        })
+        };
+        let (mut q, mut qd, mut qdd) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+        traj.eval_into(0.0, &mut q, &mut qd, &mut qdd)?;
+        Ok(traj)
     }
 
     /// The Cartesian path.

@@ -131,6 +131,10 @@ KEYWORDS = [
     Case("path-wz-inf", kw(pp.IkTrajectory, wz=-INF), ("`path.wz`", "-inf", "must be finite")),
     Case("path-unknown-keyword", kw(pp.IkTrajectory, z1=1.0), ("`z1`", "= 1", "unknown field")),
     Case("path-wrong-type", kw(pp.IkTrajectory, x0=[0.85]), ("`x0`", "[0.85]", "invalid type", "expected f64")),
+    Case("path-start-out-of-reach", kw(pp.IkTrajectory, x0=3.0), ("unreachable point at t = 0 s", "(3, "),
+         (pp.TrajectoryError,)),
+    Case("path-start-singular", kw(pp.IkTrajectory, x0=0.0, vx=0.0, y0=0.0, ay=0.0),
+         ("at t = 0 s",), (pp.TrajectoryError,)),
     Case("arm-scaled-zero", lambda _tmp: ARM.scaled(0.0), ("`scale`", "= 0", "must be > 0")),
     Case("arm-scaled-nan", lambda _tmp: ARM.scaled(NAN), ("`scale`", "NaN", "must be finite")),
 ]
