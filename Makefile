@@ -34,9 +34,11 @@ test-rust:
 	cargo clippy --all-targets --features python -- -D warnings
 	cargo test --quiet
 
-# The hand-written stub py/prescribed/_core.pyi against the built extension.
+# The hand-written stub py/prescribed/_core.pyi against the built extension,
+# then the package's own code against it (mypy settings in pyproject.toml).
 stubcheck: $(EXT_STAMP)
 	$(PY) -m mypy.stubtest prescribed._core
+	$(PY) -m mypy
 
 test-python: $(EXT_STAMP) stubcheck
 	$(PY) -m pytest -q

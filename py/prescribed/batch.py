@@ -78,14 +78,14 @@ def run_batch(
     ``loops[slots[i]]`` on ``models[i]`` (or the one model) from
     ``(q0[i], qd0[i])``. ``on_chunk(steps_done, nactive)`` is called after each chunk.
     """
-    slots = np.asarray(slots, dtype=np.int64)
-    nsim = int(slots.size)
+    slot_ids = np.asarray(slots, dtype=np.int64)
+    nsim = int(slot_ids.size)
     if nsim == 0:
         raise ValueError("run_batch needs at least one simulation")
     if not loops:
         raise ValueError("run_batch needs at least one closed loop")
-    if slots.min() < 0 or slots.max() >= len(loops):
-        raise ValueError(f"slots must lie in [0, {len(loops)}), got [{slots.min()}, {slots.max()}]")
+    if slot_ids.min() < 0 or slot_ids.max() >= len(loops):
+        raise ValueError(f"slots must lie in [0, {len(loops)}), got [{slot_ids.min()}, {slot_ids.max()}]")
     if int(steps) <= 0 or int(chunk) <= 0:
         raise ValueError(f"steps and chunk must be > 0, got {steps} and {chunk}")
     n = loops[0].dof
@@ -121,7 +121,7 @@ def run_batch(
         qpos, qvel, ud = b.bind("qpos"), b.bind("qvel"), b.bind("userdata")
         qpos[:] = q0
         qvel[:] = qd0
-        ud[:, :total] = ins.initial_userdata(slots)
+        ud[:, :total] = ins.initial_userdata([int(k) for k in slot_ids])
         active = np.arange(nsim)
         warn0 = b.warning[:, :, 0].copy()
         done = 0
@@ -129,7 +129,7 @@ def run_batch(
             k = min(int(chunk), steps - done)
             failed = np.zeros(0, dtype=np.int64)
             try:
-                if record:
+                if records is not None:
                     out = b.rollout(k, record=[*_RECORD, _TIME], ids=active)
                     for name in _RECORD:
                         records[name][active, done:done + k] = out[name]
@@ -138,14 +138,14 @@ def run_batch(
                     b.step(ids=active, nstep=k)
             except mjbatch.SimulationError as exc:
                 failed = np.asarray(exc.ids, dtype=np.int64)
-                for i in failed:
+                for i in failed.tolist():
                     status[i] = 4
                     message[i] = f"MuJoCo raised: {b.error(int(i))}"
             done += k
             udv = np.asarray(ud)
             st = udv[active, hdr["status"]].astype(np.int64)
             warned = (b.warning[active, :, 0] > warn0[active]).any(axis=1)
-            for j, i in enumerate(active):
+            for j, i in enumerate(active.tolist()):
                 if st[j] in (1, 3):
                     # The controller's own ending (envelope exit, time going
                     # backwards) came first: from then on it outputs zero
@@ -220,6 +220,7 @@ def run_episode_fast(
     names = loop.signal_names
     cols = log_columns(n, names)
     idx = {c: k for k, c in enumerate(cols)}
+    assert res.records is not None  # run with record=True
     rec = {k: v[0] for k, v in res.records.items()}
     done = int(res.steps_done[0])
     data = np.full((done, len(cols)), np.nan)

@@ -276,7 +276,7 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
     # The control law alone: one PP-ITSMC step (nominal model included) in
     # numpy and in Rust called from Python, at the same advancing states.
     ncalls = 2000
-    ts = 1e-3 * np.arange(ncalls)
+    ts = np.arange(ncalls, dtype=np.float64) * np.float64(1e-3)
     qr, qdr, qddr = reference.sample(ts)
     qs = qr + 1e-3 * np.sin(ts[:, None] * 7.0 + np.arange(n)[None, :])  # inside psi_inf = 5e-3
     args = [(float(ts[k]), qs[k].copy(), qdr[k].copy(), qr[k].copy(), qdr[k].copy(), qddr[k].copy()) for k in range(ncalls)]

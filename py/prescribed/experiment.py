@@ -118,7 +118,7 @@ def run_paper_episodes(
     q0 = q_ref0 + np.asarray(run["q0_offset"], dtype=float)
     qd0 = np.asarray(run["qd0"], dtype=float)
     pp_ctrl = cfg.pp_itsmc(arm)
-    ctrls = {"ITSMC": cfg.itsmc(arm), "PP-ITSMC": pp_ctrl}
+    ctrls: dict[str, _core.Itsmc | _core.PpItsmc] = {"ITSMC": cfg.itsmc(arm), "PP-ITSMC": pp_ctrl}
     episodes = {}
     transient = float(run["transient"])
     for label, _stem in CONTROLLERS:

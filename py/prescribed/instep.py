@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import ctypes
 import threading
-from typing import Optional, Sequence
+from typing import Any, Optional, Sequence
 
 import mujoco
 import numpy as np
@@ -97,7 +97,7 @@ class InStep:
         self.envelopes = [envelope] if isinstance(envelope, PpItsmc) else list(envelope)
         self.transient = float(transient)
         self.n = self.loops[0].dof if self.loops else 0
-        self._fn: Optional[ctypes._CFuncPtr] = None
+        self._fn: Optional[Any] = None  # the ctypes function pointer while installed
 
     def __enter__(self) -> "InStep":
         with _lock:

@@ -220,7 +220,7 @@ def max_abs(e: Any, t: Any = None, t_from: float = 0.0) -> float:
 def iae(e: Any, t: Any, t_from: float = 0.0) -> float:
     """Integral of absolute error ``int |e| dt`` (trapezoid rule on the samples
     of the window ``t >= t_from``; units of e times s).  One sample gives 0."""
-    a, tt = _prepare(e, _required_t(t, "iae"), t_from, "e")
+    a, tt = _prepare_timed(e, t, t_from, "e", "iae")
     return float(np.trapezoid(np.abs(a), tt))
 
 
@@ -235,7 +235,7 @@ def settling_time(e: Any, t: Any, band: float) -> float:
     ``band``, a time in ``(t[k*], t[k*+1]]``.  The result is an absolute time on
     the log's clock; ``band`` must be finite and > 0.
     """
-    a, tt = _prepare(e, _required_t(t, "settling_time"), 0.0, "e")
+    a, tt = _prepare_timed(e, t, 0.0, "e", "settling_time")
     band = float(band)
     if not (math.isfinite(band) and band > 0):
         raise MetricsError(f"settling band must be finite and > 0, got {band!r}")
@@ -298,14 +298,14 @@ def chattering(tau: Any, t: Any, t_from: float = 0.0) -> float:
     chattering signal grows with the sample rate, so compare logs sampled at
     the same rate.  Needs two samples in the window.
     """
-    a, tt = _prepare(tau, _required_t(t, "chattering"), t_from, "tau", min_samples=2)
+    a, tt = _prepare_timed(tau, t, t_from, "tau", "chattering", min_samples=2)
     return float(np.sum(np.abs(np.diff(a))) / (tt[-1] - tt[0]))
 
 
 def control_energy(tau: Any, t: Any, t_from: float = 0.0) -> float:
     """``int tau**2 dt`` (trapezoid rule over the window ``t >= t_from``;
     units N^2*m^2*s)."""
-    a, tt = _prepare(tau, _required_t(t, "control_energy"), t_from, "tau")
+    a, tt = _prepare_timed(tau, t, t_from, "tau", "control_energy")
     return float(np.trapezoid(a * a, tt))
 
 
@@ -319,6 +319,15 @@ def _required_t(t: Any, fn: str) -> Any:
     if t is None:
         raise MetricsError(f"{fn}: the time vector t is required")
     return t
+
+
+def _prepare_timed(
+    x: Any, t: Any, t_from: float, name: str, fn: str, min_samples: int = 1
+) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_prepare` for metrics that need the time vector (``fn`` names the metric)."""
+    a, tt = _prepare(x, _required_t(t, fn), t_from, name, min_samples=min_samples)
+    assert tt is not None  # t was given
+    return a, tt
 
 
 # --------------------------------------------------------------------------

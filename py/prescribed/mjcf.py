@@ -184,10 +184,10 @@ class PlantParams:
             for i, row in enumerate(cs):
                 if isinstance(row, (str, bytes)) or not hasattr(row, "__iter__"):
                     raise MjcfError(f"com_shift[{i}]: expected (dx, dy, dz), got {row!r}")
-                row = tuple(row)
-                if len(row) != 3:
-                    raise MjcfError(f"com_shift[{i}]: expected 3 values (dx, dy, dz), got {len(row)}")
-                rows.append(tuple(_as_float(f"com_shift[{i}][{k}]", v) for k, v in enumerate(row)))
+                values = tuple(row)
+                if len(values) != 3:
+                    raise MjcfError(f"com_shift[{i}]: expected 3 values (dx, dy, dz), got {len(values)}")
+                rows.append(tuple(_as_float(f"com_shift[{i}][{k}]", v) for k, v in enumerate(values)))
             if not rows:
                 raise MjcfError("com_shift: expected one (dx, dy, dz) per link, got an empty sequence")
             set_("com_shift", tuple(rows))
@@ -399,9 +399,9 @@ def _add_payload(
     # Link inertial after scaling and COM shift, in the body frame.
     m1 = s_mass[k] * float(probe.body_mass[bid])
     c1 = np.array(probe.body_ipos[bid], dtype=float) + shifts[k]
-    R = np.zeros(9)
-    mujoco.mju_quat2Mat(R, np.asarray(probe.body_iquat[bid], dtype=float))
-    R = R.reshape(3, 3)
+    flat = np.zeros(9)
+    mujoco.mju_quat2Mat(flat, np.asarray(probe.body_iquat[bid], dtype=float))
+    R = flat.reshape(3, 3)
     I1 = s_inertia[k] * (R @ np.diag(probe.body_inertia[bid]) @ R.T)
 
     mp = params.payload_mass

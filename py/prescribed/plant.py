@@ -125,17 +125,17 @@ class MujocoPlant:
     def timestep(self) -> float:
         return float(self.model.opt.timestep)
 
-    def reset(self, q0: Sequence[float], qd0: Sequence[float]) -> None:
+    def reset(self, q0: Sequence[float] | np.ndarray, qd0: Sequence[float] | np.ndarray) -> None:
         """Reset time, state, controls and applied forces; set (q0, qd0)."""
-        q0 = np.asarray(q0, dtype=float)
-        qd0 = np.asarray(qd0, dtype=float)
-        if q0.shape != (self.dof,) or qd0.shape != (self.dof,):
-            raise PlantError(f"q0 and qd0 must have shape ({self.dof},), got {q0.shape} and {qd0.shape}")
-        if not (np.all(np.isfinite(q0)) and np.all(np.isfinite(qd0))):
+        q = np.asarray(q0, dtype=float)
+        qd = np.asarray(qd0, dtype=float)
+        if q.shape != (self.dof,) or qd.shape != (self.dof,):
+            raise PlantError(f"q0 and qd0 must have shape ({self.dof},), got {q.shape} and {qd.shape}")
+        if not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd))):
             raise PlantError("q0 and qd0 must be finite")
         mujoco.mj_resetData(self.model, self.data)
-        self.data.qpos[:] = q0
-        self.data.qvel[:] = qd0
+        self.data.qpos[:] = q
+        self.data.qvel[:] = qd
         mujoco.mj_forward(self.model, self.data)
 
     def end_effector(self) -> np.ndarray:
