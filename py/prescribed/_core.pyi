@@ -376,7 +376,8 @@ class ClosedLoop:
     def bind(self, data: Any) -> None:
         """Binds the loop to `data` (as many joints): `step_bound()` reads
         data.time, data.qpos, data.qvel and writes data.ctrl and
-        data.qfrc_applied in place. Keeps `data` alive until unbind()."""
+        data.qfrc_applied in place. Keeps `data` alive until unbind(). Like
+        numpy views of `data`: not while another thread steps it."""
     def unbind(self) -> None:
         """Forgets the bound MjData."""
     @property

@@ -177,6 +177,8 @@ impl PyClosedLoop {
     /// `step_bound()` then reads `data.time`, `data.qpos`, `data.qvel` and
     /// writes `data.ctrl`, `data.qfrc_applied` in place, with no arguments to
     /// convert. The loop keeps `data` alive until `unbind()` or a new `bind`.
+    /// Like numpy views of `data`, this is for the thread that steps it:
+    /// never call `step_bound` while another thread runs `mj_step` on `data`.
     fn bind(&mut self, data: &Bound<'_, PyAny>) -> PyResult<()> {
         let view = bind_data(data, self.inner.dof())?;
         self.binding = Some(Binding {
