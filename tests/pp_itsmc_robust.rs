@@ -1,7 +1,7 @@
 //! `pp_itsmc_robust`: every fix off gives the paper's PP-ITSMC bit for bit;
-//! the closed forms it adds (the widened envelope's derivatives, the decaying
-//! surface offset) against central differences; the closed-loop identity
-//! `s' = -u_ar` with the offset and a decaying widening; s(0) = 0; the
+//! the closed-loop identity `s' = -u_ar` with the decaying surface offset and
+//! the saturation compensator's unforced chi(t) (its closed forms are tested
+//! in `tests/saturation_compensator.rs`); s(0) = 0; the
 //! anti-windup; parameter refusals; and 20 s RK4 runs of the paper's case on
 //! the analytic arm (ideal loop; a torque limit).
 
@@ -11,7 +11,7 @@ mod common;
 
 use std::sync::Arc;
 
-use common::{add, assert_close, diff, Sampler};
+use common::{add, assert_close, Sampler};
 use prescribed::closed_loop::{ClosedLoop, LoopConfig, TorqueLimit};
 use prescribed::control::{
     sgn, Controller, PpItsmc, PpItsmcParams, PpItsmcRobust, PpItsmcRobustParams,
@@ -59,22 +59,8 @@ fn every_fix_off_is_the_paper_controller_bit_for_bit() {
     }
 }
 
-#[test]
-fn widened_envelope_derivatives_match_central_differences() {
-    let p = PerformanceFunction::new(0.3, 0.005, 10.0).unwrap();
-    let (w0, kw) = (0.7, 2.0);
-    let w = |t: f64| w0 * (-kw * t).exp();
-    let psi_t = |t: f64| PpItsmcRobust::widened(p.eval(t), w(t), -kw * w(t), kw * kw * w(t));
-    for &t in &[0.0, 0.05, 0.3, 1.0, 2.5] {
-        let v = psi_t(t);
-        assert_close(v.psi, (1.0 + w(t)) * p.eval(t).psi, 1e-15, "psi~");
-        assert_close(v.dpsi, diff(|x| psi_t(x).psi, t, 1e-6), 1e-7, "psi~'");
-        assert_close(v.ddpsi, diff(|x| psi_t(x).dpsi, t, 1e-6), 1e-6, "psi~''");
-    }
-}
-
 /// The flat state of the robust controller (layout of `state_len`).
-fn state(t_prev: f64, blocks: [&[f64]; 12]) -> Vec<f64> {
+fn state(t_prev: f64, blocks: [&[f64]; 19]) -> Vec<f64> {
     let mut s = vec![1.0, t_prev];
     for b in blocks {
         s.extend_from_slice(b);
@@ -83,17 +69,18 @@ fn state(t_prev: f64, blocks: [&[f64]; 12]) -> Vec<f64> {
 }
 
 /// `s' = -u_ar` on the nominal plant along the closed-loop motion, with the
-/// surface offset c(t) and a widening w(t) decaying (fixes 4 and 5), by a
-/// central difference of s (the state's stored integrands f = 0, so the integrals are i_s, i_r at t).
+/// surface offset c(t) and the compensator's chi(t) decaying unforced (fixes 4
+/// and 5: the surface is built on z = e - chi), by a central difference of s
+/// (the state's stored integrands f = 0, so the integrals are i_s, i_r at t).
 #[test]
-fn nominal_closed_loop_gives_s_dot_equal_minus_u_ar_with_offset_and_widening() {
+fn nominal_closed_loop_gives_s_dot_equal_minus_u_ar_with_offset_and_compensator() {
     let chain = arm();
     let reference = reference();
     let params = PpItsmcRobustParams {
         torque_limit: Some(1e9),
         ..Default::default()
     };
-    let (kappa, kw) = (params.surface_offset_decay, params.widen_recovery);
+    let (kappa, omega) = (params.surface_offset_decay, params.widen_recovery);
     let mut ctrl = PpItsmcRobust::new(chain.clone(), params.clone()).unwrap();
     let transform = ErrorTransform::new(params.delta_l, params.delta_u).unwrap();
     let psi: Vec<PerformanceFunction> = (0..3)
@@ -108,21 +95,31 @@ fn nominal_closed_loop_gives_s_dot_equal_minus_u_ar_with_offset_and_widening() {
         let i_r = rng.vec(3, -5.0, 5.0);
         let phi = rng.vec(3, 1.0, 3.0);
         let c_prev = rng.vec(3, -2.0, 2.0);
-        let w_prev = rng.vec(3, 0.0, 0.5);
+        let chi0 = rng.vec(3, -0.02, 0.02);
+        let chid0 = rng.vec(3, -0.2, 0.2);
         let z = vec![0.0; 3];
         let never = vec![-1.0; 3];
         ctrl.set_state(&state(
             t - gap,
             [
-                &i_s, &i_r, &phi, &z, &z, &z, &c_prev, &w_prev, &z, &w_prev, &never, &never,
+                &i_s, &i_r, &phi, &z, &z, &z, &c_prev, &z, &z, &z, &never, &never, &chi0, &chid0,
+                &z, &z, &z, &z, &never,
             ],
         ))
         .unwrap();
-        // The offset and widening at time x (their closed forms).
+        // The offset and chi at time x (their closed forms; chi unforced:
+        // (chi0 + (chi0' + omega chi0) tau) e^{-omega tau}).
         let c_at = |x: f64, i: usize| c_prev[i] * (-kappa * (x - t + gap)).exp();
-        let w_at = |x: f64, i: usize| w_prev[i] * (-kw * (x - t + gap)).exp();
+        let chi_at = |x: f64, i: usize| {
+            let tau = x - t + gap;
+            (chi0[i] + (chid0[i] + omega * chi0[i]) * tau) * (-omega * tau).exp()
+        };
+        let chid_at = |x: f64, i: usize| {
+            let tau = x - t + gap;
+            (chid0[i] - omega * (chid0[i] + omega * chi0[i]) * tau) * (-omega * tau).exp()
+        };
         let q: Vec<f64> = (0..3)
-            .map(|i| r.q[i] + rng.uniform(-0.8, 0.8) * psi[i].eval(t).psi)
+            .map(|i| r.q[i] + chi_at(t, i) + rng.uniform(-0.8, 0.8) * psi[i].eval(t).psi)
             .collect();
         let qd: Vec<f64> = (0..3).map(|i| r.qd[i] + rng.uniform(-0.3, 0.3)).collect();
         let tau = ctrl.torque(t, &q, &qd, &r.q, &r.qd, &r.qdd).unwrap();
@@ -133,22 +130,22 @@ fn nominal_closed_loop_gives_s_dot_equal_minus_u_ar_with_offset_and_widening() {
         // The surface integrand at the current point (I' = KI1 pi1 + KI2 [pi1']^w).
         let te_now: Vec<_> = (0..3)
             .map(|i| {
-                let w = w_at(t, i);
-                let pw = PpItsmcRobust::widened(psi[i].eval(t), w, -kw * w, kw * kw * w);
-                transform
-                    .apply(i, t, q[i] - r.q[i], qd[i] - r.qd[i], pw)
-                    .unwrap()
+                let (e, de) = (
+                    q[i] - r.q[i] - chi_at(t, i),
+                    qd[i] - r.qd[i] - chid_at(t, i),
+                );
+                transform.apply(i, t, e, de, psi[i].eval(t)).unwrap()
             })
             .collect();
         let s_at = |x: f64, qq: &[f64], vv: &[f64]| -> Vec<f64> {
             let rr = reference.eval(x).unwrap();
             (0..3)
                 .map(|i| {
-                    let w = w_at(x, i);
-                    let pw = PpItsmcRobust::widened(psi[i].eval(x), w, -kw * w, kw * kw * w);
-                    let te = transform
-                        .apply(i, x, qq[i] - rr.q[i], vv[i] - rr.qd[i], pw)
-                        .unwrap();
+                    let (e, de) = (
+                        qq[i] - rr.q[i] - chi_at(x, i),
+                        vv[i] - rr.qd[i] - chid_at(x, i),
+                    );
+                    let te = transform.apply(i, x, e, de, psi[i].eval(x)).unwrap();
                     let f = params.ki1 * te_now[i].pi1
                         + params.ki2 * te_now[i].dpi1.abs().powf(params.w) * sgn(te_now[i].dpi1);
                     params.kp * te.pi1 + i_s[i] + f * (x - t) + te.dpi1 + c_at(x, i)
@@ -250,7 +247,7 @@ fn parameters_are_checked_and_unknown_keys_refused() {
             ..Default::default()
         },
         PpItsmcRobustParams {
-            widen_at: 1.0,
+            widen_recovery: -1.0,
             ..Default::default()
         },
         PpItsmcRobustParams {
@@ -431,13 +428,12 @@ fn under_a_torque_limit_the_envelope_widens_only_while_saturated_and_returns() {
     for j in &w {
         assert!(j.returned);
         if let (Some(ts), Some(tw)) = (j.last_saturated, j.last_widened) {
-            // Back within one step + ln(peak / 1e-3) / widen_recovery of the
-            // last saturated call (w decays as exp(-kappa_w t) once nothing saturates).
-            let bound = 1e-3 + (j.peak / 1e-3).ln().max(0.0) / 2.0 + 1e-9;
+            // Back within the stated return time of the last saturated call.
             assert!(
-                tw - ts <= bound,
-                "{j:?}: back after {} s > {bound} s",
-                tw - ts
+                tw - ts <= j.return_bound + 1e-9,
+                "{j:?}: back after {} s > the stated {} s",
+                tw - ts,
+                j.return_bound
             );
         }
     }

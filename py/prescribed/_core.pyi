@@ -331,7 +331,6 @@ class PpItsmcRobust(Controller):
         zero_initial_surface: bool = ...,
         surface_offset_decay: float = ...,
         widen_recovery: float = ...,
-        widen_at: float = ...,
     ) -> PpItsmcRobust:
         """Robust PP-ITSMC on the nominal `arm`; keywords: PpItsmc's and the fixes'."""
     @staticmethod

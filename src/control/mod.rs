@@ -19,6 +19,7 @@ pub mod pp_itsmc_robust_params;
 pub mod reaching_law;
 pub mod registry;
 pub mod sampled_data;
+pub mod saturation_compensator;
 pub mod sliding_surface;
 
 // Baselines (issue #10).

@@ -8,13 +8,14 @@
 //! 2  delta_s,i = max(delta_s, z sigma_s,i)                 (sensor figures)
 //! 3  any |tau_j| > tau_max: f_surface = f_reach = 0, no growth of phi (anti-windup)
 //! 4  s = Kp pi1 + integral(...) + pi1' + c,  c(0) = -s_raw(0),  c' = -kappa c
-//! 5  psi~ = (1 + w) psi: w grows only while a torque saturates (|v| <= widen_at),
-//!    w' = -kappa_w w otherwise
+//! 5  saturation compensator: chi'' = -2 omega chi' - omega^2 chi + M^-1 (sat(tau) - tau);
+//!    the surface is built on z = e - chi against q_d'' + chi'' (without the
+//!    clamp's part), so psi~ = psi + |chi| = (1 + w) psi holds e
 //! ```
 //!
-//! With the nominal model exact and no saturation, `s' = -u_ar` still holds:
-//! u0 gains `c'` and the transform uses psi~, psi~', psi~'' (fix 5's w'' =
-//! kappa_w^2 w while it decays).
+//! With the nominal model exact, `s' = -u_ar` holds for z whether or not a
+//! torque saturates: u0 gains `c'`, and the clamp's lost acceleration enters
+//! chi'' exactly as it enters q'' (`super::saturation_compensator`).
 
 use std::sync::Arc;
 
@@ -22,11 +23,12 @@ use super::params::GainCondition;
 use super::pp_itsmc_robust_params::PpItsmcRobustParams;
 use super::reaching_law::AdaptiveSuperTwisting;
 use super::sampled_data;
+use super::saturation_compensator::{self as compensator, Discretised};
 use super::sliding_surface::IntegralTerminalSurface;
 use super::{check_step_inputs, elapsed, indexed, Controller};
 use crate::error::{Error, Result};
 use crate::model::{SerialChain, Workspace};
-use crate::performance::{ErrorTransform, PerformanceFunction, PsiValue, TransformedError};
+use crate::performance::{ErrorTransform, PerformanceFunction, TransformedError};
 
 /// Signal blocks, each one value per joint.
 pub const SIGNAL_BLOCKS: [&str; 13] = [
@@ -49,7 +51,7 @@ pub const SIGNAL_BLOCKS: [&str; 13] = [
 pub const WIDEN_RETURNED: f64 = 1e-3;
 
 /// Number of f64 per joint in the flat state.
-const FIELDS: usize = 12;
+const FIELDS: usize = 19;
 
 /// One joint's controller state.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -62,7 +64,8 @@ struct JointState {
     phi_rate: f64,
     /// The surface offset c (fix 4).
     offset: f64,
-    /// The widening w (fix 5).
+    /// The widening w (fix 5): psi~ = psi + w psi_inf, w psi_inf >= |chi|,
+    /// rising only while a torque saturates.
     widen: f64,
     /// 1 if the latest torque exceeded the limit on this joint.
     saturated: f64,
@@ -72,6 +75,20 @@ struct JointState {
     t_saturated: f64,
     /// Time of the latest call with w > WIDEN_RETURNED (-1: never).
     t_widened: f64,
+    /// The compensator's chi (fix 5), rad.
+    chi: f64,
+    /// chi', rad/s.
+    chid: f64,
+    /// The acceleration the latest call's clamp took away, M^-1 (sat(tau) - tau)_i.
+    da: f64,
+    /// Stated return time: seconds from the latest saturated call within
+    /// which w falls below WIDEN_RETURNED for good (0: never saturated).
+    return_bound: f64,
+    /// chi, chi' and time of the first call after the latest clamp, from
+    /// which chi is unforced.
+    chi_a: f64,
+    chid_a: f64,
+    t_a: f64,
 }
 
 impl JointState {
@@ -89,6 +106,13 @@ impl JointState {
             self.widen_peak,
             self.t_saturated,
             self.t_widened,
+            self.chi,
+            self.chid,
+            self.da,
+            self.return_bound,
+            self.chi_a,
+            self.chid_a,
+            self.t_a,
         ]
     }
 
@@ -106,6 +130,13 @@ impl JointState {
             widen_peak: f[9],
             t_saturated: f[10],
             t_widened: f[11],
+            chi: f[12],
+            chid: f[13],
+            da: f[14],
+            return_bound: f[15],
+            chi_a: f[16],
+            chid_a: f[17],
+            t_a: f[18],
         }
     }
 
@@ -114,6 +145,7 @@ impl JointState {
             phi,
             t_saturated: -1.0,
             t_widened: -1.0,
+            t_a: -1.0,
             ..Default::default()
         }
     }
@@ -132,6 +164,13 @@ const FIELD_NAMES: [&str; FIELDS] = [
     "widen_peak",
     "t_saturated",
     "t_widened",
+    "chi",
+    "chid",
+    "da",
+    "return_bound",
+    "chi_a",
+    "chid_a",
+    "t_a",
 ];
 
 /// One joint's values of the latest call, for the logged signals.
@@ -144,6 +183,13 @@ struct JointStep {
     tr: TransformedError,
     widen: f64,
     saturated: f64,
+    /// chi and chi' used at this call, and the anchor of the unforced decay (fix 5).
+    chi: f64,
+    chid: f64,
+    anchor: (f64, f64, f64),
+    return_bound: f64,
+    /// q_d'' + the compensator's known chi''.
+    qdd_r: f64,
 }
 
 /// How the widening of the latest run went, per joint (fix 5).
@@ -157,6 +203,10 @@ pub struct WideningReport {
     pub last_widened: Option<f64>,
     /// Whether w is back below [`WIDEN_RETURNED`] at the latest call.
     pub returned: bool,
+    /// Stated return time, s after `last_saturated`: w stays below
+    /// [`WIDEN_RETURNED`] from then on if no torque saturates again
+    /// ([`compensator::return_time_bound`] of chi, chi' after the last clamp).
+    pub return_bound: f64,
 }
 
 /// PP-ITSMC with the robust fixes.
@@ -183,6 +233,9 @@ pub struct PpItsmcRobust {
     acc: Vec<f64>,
     out: Vec<f64>,
     ws: Workspace,
+    /// M^(q) and the lost torque / acceleration while a torque saturates.
+    mass: nalgebra::DMatrix<f64>,
+    lost: nalgebra::DVector<f64>,
 }
 
 impl PpItsmcRobust {
@@ -231,6 +284,8 @@ impl PpItsmcRobust {
             acc: vec![0.0; n],
             out: vec![0.0; n],
             ws: Workspace::new(n),
+            mass: nalgebra::DMatrix::zeros(n, n),
+            lost: nalgebra::DVector::zeros(n),
             params,
         })
     }
@@ -282,19 +337,9 @@ impl PpItsmcRobust {
                 last_saturated: (j.t_saturated >= 0.0).then_some(j.t_saturated),
                 last_widened: (j.t_widened >= 0.0).then_some(j.t_widened),
                 returned: j.widen <= WIDEN_RETURNED,
+                return_bound: j.return_bound,
             })
             .collect()
-    }
-
-    /// psi~ = (1 + w) psi and its derivatives for a widening w with rates
-    /// w', w'' (product rule).
-    #[inline]
-    pub fn widened(p: PsiValue, w: f64, dw: f64, ddw: f64) -> PsiValue {
-        PsiValue {
-            psi: (1.0 + w) * p.psi,
-            dpsi: dw * p.psi + (1.0 + w) * p.dpsi,
-            ddpsi: ddw * p.psi + 2.0 * dw * p.dpsi + (1.0 + w) * p.ddpsi,
-        }
     }
 }
 
@@ -329,12 +374,10 @@ impl Controller for PpItsmcRobust {
         let dt = elapsed(self.has_prev, self.t_prev, t)?;
         let p = &self.params;
         let decay = PerformanceFunction::decay(p.mu, t);
-        let kappa_w = p.widen_recovery;
-        let widen_decay = if kappa_w > 0.0 {
-            (-kappa_w * dt).exp()
-        } else {
-            1.0
-        };
+        // Fix 5: the compensator runs when it has a clamp to compensate.
+        let omega = p.widen_recovery;
+        let compensate = omega > 0.0 && p.torque_limit.is_some();
+        let disc = Discretised::new(if compensate { omega } else { 1.0 }, dt);
         let kappa = p.surface_offset_decay;
         let offset_decay = if kappa > 0.0 {
             (-kappa * dt).exp()
@@ -346,33 +389,60 @@ impl Controller for PpItsmcRobust {
         } else {
             f64::INFINITY
         };
-        // Pass 1: widening (fix 5) and the error transformation. A clamp on
-        // any joint breaks the decoupling of eq. 22 (M^ couples the joints),
-        // so every joint may widen while any is saturated.
-        let any_saturated = self.joints.iter().any(|j| j.saturated == 1.0);
+        // Pass 1: the compensator (fix 5) and the transformation of z = e - chi.
+        // The latest call was clamped: chi is unforced from this call on
+        // unless this one is clamped too.
+        let after_clamp = self.has_prev
+            && self
+                .joints
+                .first()
+                .is_some_and(|j| j.t_saturated == self.t_prev);
         for i in 0..n {
             let prev = &self.joints[i];
             let p0 = self.psi[i].eval_decay(decay);
-            let e = q[i] - q_ref[i];
-            let de = qd[i] - qd_ref[i];
-            let mut w = prev.widen * widen_decay;
-            let (mut dw, mut ddw) = (-kappa_w * w, kappa_w * kappa_w * w);
-            if kappa_w > 0.0 && any_saturated {
-                let band = if e >= 0.0 { p.delta_u } else { p.delta_l };
-                let need = e.abs() / (p.widen_at * band * p0.psi) - 1.0;
-                if need > w {
-                    // Growing while saturated: the torque on this joint is
-                    // clamped, so w's rates are left out of psi~'.
-                    w = need;
-                    dw = 0.0;
-                    ddw = 0.0;
-                }
-            }
-            let pw = Self::widened(p0, w, dw, ddw);
             let step = &mut self.last_next[i];
-            step.psi = pw.psi;
-            step.widen = w;
-            step.tr = self.transform.apply(i, t, e, de, pw)?;
+            let (chi, chid, qdd_r) = if compensate {
+                let (chi, chid) = disc.step(prev.chi, prev.chid, prev.da);
+                (
+                    chi,
+                    chid,
+                    qdd_ref[i] + compensator::homogeneous_acceleration(omega, chi, chid),
+                )
+            } else {
+                (0.0, 0.0, qdd_ref[i])
+            };
+            // The widening bounds |chi| and never rises while nothing clamps.
+            let (widen_abs, anchor, bound) = if !compensate {
+                (0.0, (0.0, 0.0, -1.0), 0.0)
+            } else if after_clamp {
+                let tol = WIDEN_RETURNED * p.psi_inf[i];
+                let bound =
+                    (t - prev.t_saturated) + compensator::return_time_bound(omega, chi, chid, tol);
+                (
+                    compensator::envelope_after(omega, chi, chid, 0.0),
+                    (chi, chid, t),
+                    bound,
+                )
+            } else if prev.t_a >= 0.0 {
+                let g = compensator::envelope_after(omega, prev.chi_a, prev.chid_a, t - prev.t_a);
+                (
+                    g.min(prev.widen * p.psi_inf[i]),
+                    (prev.chi_a, prev.chid_a, prev.t_a),
+                    prev.return_bound,
+                )
+            } else {
+                (chi.abs(), (0.0, 0.0, -1.0), prev.return_bound)
+            };
+            let e = q[i] - q_ref[i] - chi;
+            let de = qd[i] - qd_ref[i] - chid;
+            step.psi = p0.psi + widen_abs;
+            step.widen = widen_abs / p.psi_inf[i];
+            step.chi = chi;
+            step.chid = chid;
+            step.anchor = anchor;
+            step.return_bound = bound;
+            step.qdd_r = qdd_r;
+            step.tr = self.transform.apply(i, t, e, de, p0)?;
         }
         // Pass 2: surface, reaching law, acceleration command.
         let first = !self.has_prev;
@@ -402,7 +472,7 @@ impl Controller for PpItsmcRobust {
             let u_ar = self.reaching.output(s, &g, i_r);
             let f_s = self.surface.integrand(te.pi1, te.dpi1);
             let num = te.dxi * te.theta1 + self.surface.kp * te.dpi1 + f_s - kappa * c + u_ar;
-            self.acc[i] = -(num / te.xi + te.theta2 - qdd_ref[i]);
+            self.acc[i] = -(num / te.xi + te.theta2 - step.qdd_r);
             step.s = s;
             step.phi = phi;
             step.gains = g;
@@ -428,6 +498,13 @@ impl Controller for PpItsmcRobust {
                 } else {
                     prev.t_widened
                 },
+                chi: step.chi,
+                chid: step.chid,
+                da: 0.0,
+                return_bound: step.return_bound,
+                chi_a: step.anchor.0,
+                chid_a: step.anchor.1,
+                t_a: step.anchor.2,
             };
         }
         self.model.rnea_into(
@@ -463,6 +540,26 @@ impl Controller for PpItsmcRobust {
                     }
                 }
                 self.last_next[i].saturated = j.saturated;
+            }
+            if any && compensate {
+                // The acceleration the clamp takes away, through the nominal
+                // M^(q): it drives every joint's chi (M^ couples them).
+                self.model
+                    .mass_matrix_into(&mut self.ws, q, self.mass.as_mut_slice());
+                for (l, &x) in self.lost.iter_mut().zip(&self.out) {
+                    *l = x.clamp(-lim, lim) - x;
+                }
+                let chol = self.mass.clone().cholesky().ok_or_else(|| {
+                    Error::invalid(
+                        "M^(q) (PP-ITSMC robust compensator)",
+                        0.0,
+                        "is not positive definite",
+                    )
+                })?;
+                chol.solve_mut(&mut self.lost);
+                for (j, &da) in self.joints_next.iter_mut().zip(self.lost.iter()) {
+                    j.da = da;
+                }
             }
         }
         for (i, (j, step)) in self.joints_next.iter().zip(&self.last_next).enumerate() {

@@ -59,8 +59,12 @@ pub struct PpItsmcRobustParams {
     pub sensor_sigma_q: f64,
     /// Standard deviation of the measured or estimated q', rad/s.
     pub sensor_sigma_qd: f64,
-    /// Fix 3, anti-windup: while |tau_i| exceeds `torque_limit`, joint i's
-    /// integrals and phi's growth are frozen [false].
+    /// Fix 3, anti-windup by conditional integration: while any |tau_j|
+    /// exceeds `torque_limit`, the integrals and phi's growth are frozen
+    /// [false]. Off by default: the compensator of fix 5 is the anti-windup
+    /// (the integrals see z, which the clamp does not move), and freezing
+    /// them on top breaks `s' = -u_ar` for z (measured in
+    /// `docs/pp_itsmc_robust.md`, section 4).
     pub anti_windup: bool,
     /// The torque limit the actuators apply, N m (known to the controller
     /// for fixes 3 and 5); `None`: none.
@@ -71,13 +75,13 @@ pub struct PpItsmcRobustParams {
     /// kappa of the offset, 1/s; 0: a constant offset, i.e. an initial
     /// value of the surface integral.
     pub surface_offset_decay: f64,
-    /// Fix 5, envelope widening under saturation: the widening w of
-    /// `psi~ = (1 + w) psi` decays at this rate, 1/s, once the torque is back
-    /// inside the limit [0: never widen].
+    /// Fix 5, saturation compensator: natural frequency omega, 1/s, of the
+    /// critically damped auxiliary system `chi'' = -2 omega chi' - omega^2 chi
+    /// + M^-1 (sat(tau) - tau)` whose chi widens the envelope to
+    /// `psi + |chi|` while a torque saturates and returns to 0 at this rate
+    /// afterwards (`super::saturation_compensator`); needs `torque_limit`
+    /// [0: off].
     pub widen_recovery: f64,
-    /// While saturated, w keeps `|v| = |e| / psi~` at or below this fraction
-    /// of the band (delta_u above, delta_l below), in (0, 1).
-    pub widen_at: f64,
 }
 
 impl Default for PpItsmcRobustParams {
@@ -106,12 +110,11 @@ impl Default for PpItsmcRobustParams {
             dead_band_z: 3.0,
             sensor_sigma_q: 0.0,
             sensor_sigma_qd: 0.0,
-            anti_windup: true,
+            anti_windup: false,
             torque_limit: None,
             zero_initial_surface: true,
             surface_offset_decay: 10.0,
-            widen_recovery: 2.0,
-            widen_at: 0.9,
+            widen_recovery: 20.0,
         }
     }
 }
@@ -179,7 +182,6 @@ impl PpItsmcRobustParams {
         if let Some(l) = self.torque_limit {
             rule::positive("torque_limit", l)?;
         }
-        rule::open_interval("widen_at", self.widen_at, 0.0, 1.0)?;
         Ok(())
     }
 }

@@ -32,7 +32,7 @@ pub(crate) fn robust(c: &PyController) -> PyResult<&PpItsmcRobust> {
 
 #[pymethods]
 impl PyPpItsmcRobust {
-    /// Robust PP-ITSMC on the nominal `arm`; keywords: PpItsmc's, and `leakage, phi_cap, cap_delay, dead_band_z, sensor_sigma_q, sensor_sigma_qd, anti_windup, torque_limit, zero_initial_surface, surface_offset_decay, widen_recovery, widen_at`.
+    /// Robust PP-ITSMC on the nominal `arm`; keywords: PpItsmc's, and `leakage, phi_cap, cap_delay, dead_band_z, sensor_sigma_q, sensor_sigma_qd, anti_windup, torque_limit, zero_initial_surface, surface_offset_decay, widen_recovery`.
     #[new]
     #[pyo3(signature = (arm, **kwargs))]
     fn new(
@@ -65,7 +65,8 @@ impl PyPpItsmcRobust {
     }
 
     /// The widening so far, per joint: a list of dicts with `peak`,
-    /// `last_saturated`, `last_widened` (s, or None) and `returned`.
+    /// `last_saturated`, `last_widened` (s, or None), `returned` and
+    /// `return_bound` (the stated return time, s after `last_saturated`).
     fn widening<'py>(slf: PyRef<'py, Self>, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
         robust(slf.as_super())?
             .widening()
@@ -76,6 +77,7 @@ impl PyPpItsmcRobust {
                 d.set_item("last_saturated", w.last_saturated)?;
                 d.set_item("last_widened", w.last_widened)?;
                 d.set_item("returned", w.returned)?;
+                d.set_item("return_bound", w.return_bound)?;
                 Ok(d)
             })
             .collect()

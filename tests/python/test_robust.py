@@ -96,7 +96,8 @@ def test_instep_matches_the_python_loop_bit_for_bit_with_sensing(case):
 
     cfg, cfg_dict, arm, plant, ref, eff, q0 = case
     envelope = cfg.pp_itsmc(arm)
-    loop = dict(encoder_counts=2**17, qd_estimator="levant", torque_rate_limit=1e5, delay_steps=1, control_period=2)
+    loop = dict(encoder_counts=2**17, qd_estimator="levant", torque_rate_limit=1e5, torque_limit=400.0,
+                delay_steps=1, control_period=2)
     ctrl = pp.PpItsmcRobust(arm, **{**cfg_dict["pp_itsmc"], "sensor_sigma_q": 1.4e-5, "torque_limit": 400.0})
     steps = 400
     a = run_episode(plant, pp.ClosedLoop(ctrl, ref, eff, **loop), steps, q0, np.zeros(3), ref, envelope.psi, "a")

@@ -56,47 +56,65 @@ def _value(name: str, v: float) -> str:
     if name == "qd_estimator":
         return QD_ESTIMATORS[int(v)]
     if name == "robust_ablation":
-        off = ABLATIONS[int(v)]
-        return "all fixes on" if not off else "off: " + ", ".join(off)
+        changed = ABLATIONS[int(v)]
+        return "defaults" if not changed else ", ".join(f"{k} = {x}" for k, x in changed.items())
     if name == "encoder_bits":
         return "exact" if v == 0 else f"{int(v)} bits"
     return f"{v:g}"
 
 
 def _outcomes(d: dict[str, np.ndarray], sel: np.ndarray) -> dict[str, Any]:
+    """How the runs ``sel`` ended: kept psi; outside psi but widened (w > 0)
+    and back at psi by the end, and how many of those were back within the
+    stated return time (``widen_bound``); outside psi otherwise (not back,
+    or never widened); exits (a run that ended early never counts as kept)."""
     held = d["envelope_held"][sel].astype(bool)
     ok = d["status"][sel] == "ok"
-    ret = d["widen_return_max"][sel] if "widen_return_max" in d else np.full(sel.sum(), np.nan)
-    widened = ok & ~held & np.isfinite(ret)
+    nan = np.full(int(sel.sum()), np.nan)
+    ret = d["widen_return_max"][sel] if "widen_return_max" in d else nan
+    bound = d["widen_bound_max"][sel] if "widen_bound_max" in d else nan
+    peak = d["widen_peak_max"][sel] if "widen_peak_max" in d else nan
+    widened = ok & ~held & np.isfinite(ret) & (peak > 0)
     return {
         "n": int(sel.sum()),
         "held": int(held.sum()),
         "widened_back": int(widened.sum()),
+        "within_bound": int((widened & (ret <= bound + 1e-9)).sum()),
         "return_max": float(np.max(ret[widened])) if widened.any() else float("nan"),
-        "not_back": int((ok & ~held & ~np.isfinite(ret)).sum()),
+        "not_back": int((ok & ~held & ~widened).sum()),
         "exits": int((~ok).sum()),
     }
 
 
-def reference_torque_peaks(cfg: SweepConfig, samples: list[int], step: float = 0.02) -> dict[int, float]:
+def _back(o: dict[str, Any]) -> str:
+    if not o["widened_back"]:
+        return "0"
+    return f"{o['widened_back']} ({o['within_bound']} within the stated time; max {o['return_max']:.3g} s)"
+
+
+def reference_torque_peaks(cfg: SweepConfig, samples: list[int], step: float = 0.005) -> dict[int, float]:
     """The largest |tau_i| the *true* plant of each sample needs to follow
-    the reference exactly (MuJoCo's inverse dynamics of the sample's model
-    along q_d, q_d', q_d'' every ``step`` s; the injected friction and
-    disturbance not included): above the torque limit, the envelope cannot be
-    held there by any controller (the feasibility check's first condition,
-    evaluated on the plant instead of the nominal model)."""
+    the reference exactly: MuJoCo's inverse dynamics of the sample's model
+    along q_d, q_d', q_d'' every ``step`` s, minus the injected friction and
+    disturbance there (``PlantEffects.applied``). Above the torque limit the
+    envelope cannot be held there by any controller (the feasibility check's
+    first condition, evaluated on the true plant instead of the nominal
+    model)."""
     setup = plants.Setup(cfg)
-    traj = setup.exp.trajectory(setup.arm)
-    refs = [traj.reference(float(t)) for t in np.arange(0.0, cfg.duration, step)]
+    times = np.arange(0.0, cfg.duration, step)
+    q, qd, qdd = setup.reference.sample(times)
     out: dict[int, float] = {}
     for i in samples:
-        m = plants.build_model(cfg, draw_sample(cfg, i))
+        s = draw_sample(cfg, i)
+        m = plants.build_model(cfg, s)
+        effects = plants.plant_effects(cfg, s)
         d = mujoco.MjData(m)
         peak = 0.0
-        for q, qd, qdd in refs:
-            d.qpos[:], d.qvel[:], d.qacc[:] = q, qd, qdd
+        for k, t in enumerate(times):
+            d.qpos[:], d.qvel[:], d.qacc[:] = q[k], qd[k], qdd[k]
             mujoco.mj_inverse(m, d)
-            peak = max(peak, float(np.max(np.abs(d.qfrc_inverse))))
+            need = d.qfrc_inverse - effects.applied(float(t), q[k], qd[k])
+            peak = max(peak, float(np.max(np.abs(need))))
         out[int(i)] = peak
     return out
 
@@ -110,20 +128,22 @@ def _feasibility_lines(d: dict[str, np.ndarray], cfg: SweepConfig) -> list[str]:
     need = np.asarray([peaks.get(int(i), np.nan) for i in d["sample"]])
     infeasible = robust & (need > lim)
     o_in, o_ok = _outcomes(d, infeasible), _outcomes(d, robust & ~infeasible)
-    nominal = plants.Setup(cfg).pp
+    setup = plants.Setup(cfg)
+    check = setup.pp.feasibility(setup.reference, setup.q0, setup.qd0, 1e9, horizon=cfg.duration, dt=0.01)
+    margin = need[robust & ~infeasible] / lim[robust & ~infeasible]
     lines = ["", "## Under a torque limit: pp_itsmc_robust and the feasibility check", "",
              "A run is *predicted infeasible* when the sample's true plant needs more than the "
              "torque limit to follow the reference exactly (MuJoCo inverse dynamics along q_d every "
-             "20 ms, without the injected friction and disturbance): then no controller can hold "
+             "5 ms, minus the injected friction and disturbance there): then no controller can hold "
              "psi there. The controller's own check on the nominal model "
-             "(`PpItsmc.feasibility`) needs at most "
-             f"{max(nominal.feasibility(plants.Setup(cfg).reference, plants.Setup(cfg).q0, plants.Setup(cfg).qd0, float(x), horizon=cfg.duration, dt=0.01)['reference_peak'].max() for x in [1e9]):.4g} N m "
-             "and so predicts every limit of this sweep feasible.", "",
-             "| prediction | runs | kept psi | widened and back (max return s) | outside psi, not back | exits |",
+             f"(`PpItsmc.feasibility`) needs at most {float(np.max(check['reference_peak'])):.4g} N m "
+             "and so predicts every limit of this sweep feasible (it knows neither the payload nor "
+             "the mass error). Feasible runs need at most "
+             f"{100 * float(np.max(margin)) if margin.size else float('nan'):.0f} % of the limit on the reference.", "",
+             "| prediction | runs | kept psi | widened and back | outside psi otherwise | exits |",
              "|---|---:|---|---|---:|---:|"]
     for name, o in [("infeasible", o_in), ("feasible", o_ok)]:
-        back = f"{o['widened_back']} ({o['return_max']:.3g})" if o["widened_back"] else "0"
-        lines.append(f"| {name} | {o['n']} | {_frac(o['held'], o['n']) if o['n'] else '–'} | {back} | "
+        lines.append(f"| {name} | {o['n']} | {_frac(o['held'], o['n']) if o['n'] else '–'} | {_back(o)} | "
                      f"{o['not_back']} | {o['exits']} |")
     return lines
 
@@ -138,15 +158,17 @@ def comparison_markdown(folder: Path, cfg: SweepConfig | None = None) -> str:
              "Generated by `python -m prescribed.sweep.compare` from `summary.csv` "
              f"({len(d['controller'])} runs). *Kept psi* = ended ok and max|e|/psi(t) < 1 on the "
              "true state at every step; brackets: 95 % Wilson interval. For pp_itsmc_robust, runs "
-             "that ended ok outside psi(t) widened it under torque saturation: *back* = the "
-             "widening decayed below 0.1 % by the end (the largest time from the last saturated "
-             "step to back is given), *not back* = still widened at the end.", ""]
-    hdr = "| controller | runs | kept psi | outside psi, widened and back (max return s) | outside psi, not back | exits | RMS e ss worst joint, median (rad) | chattering ss, median (N m/s) | peak torque median / max (N m) |"
+             "that ended ok outside psi(t) and widened it under torque saturation are *back* when the "
+             "widening w decayed below 1e-3 by the end (how many did so within the controller's "
+             "stated return time `widen_bound`, and the largest time from the last saturated call "
+             "to back); *outside psi otherwise* = not back by the end, or outside psi without "
+             "widening.", ""]
+    hdr = "| controller | runs | kept psi | outside psi, widened and back | outside psi otherwise | exits | RMS e ss worst joint, median (rad) | chattering ss, median (N m/s) | peak torque median / max (N m) |"
     lines += ["## All runs", "", hdr, "|---|---:|---|---|---:|---:|---:|---:|---:|"]
     for c in ctrls:
         sel = d["controller"] == c
         o = _outcomes(d, sel)
-        back = f"{o['widened_back']} ({o['return_max']:.3g})" if o["widened_back"] else "0"
+        back = _back(o)
         pk = d["peak_torque_max"][sel]
         lines.append(f"| {CONTROLLER_LABELS[c]} | {o['n']} | {_frac(o['held'], o['n'])} | {back} | "
                      f"{o['not_back']} | {o['exits']} | {_med(d['rmse_ss_worst'][sel])} | "
@@ -174,7 +196,7 @@ def comparison_markdown(folder: Path, cfg: SweepConfig | None = None) -> str:
     if cfg is not None:
         lines += _feasibility_lines(d, cfg)
     if "robust_ablation" in d and np.unique(d["robust_ablation"]).size > 1:
-        lines += ["", "## Ablation (pp_itsmc_robust, each fix off alone)", "",
+        lines += ["", "## Ablation (pp_itsmc_robust, one fix changed alone)", "",
                   "| fix off | runs | kept psi | widened and back | outside psi, not back | exits | RMS e ss median | chattering median | peak torque median |",
                   "|---|---:|---|---:|---:|---:|---:|---:|---:|"]
         for v in np.unique(d["robust_ablation"]):

@@ -150,8 +150,9 @@ PARAMETERS: dict[str, ParamInfo] = {
            "1 backward difference + 50 Hz low-pass, 2 Levant's differentiator (L = 100 rad/s^2)",
            map_rank=11),
         _p("robust_ablation", 18, "scalar", True, 0.0, False, 6.0, False, "",
-           "pp_itsmc_robust only: 0 every fix on; the fix switched off alone: 1 leakage, "
-           "2 phi cap, 3 dead band from the sensors, 4 anti-windup, 5 s(0) = 0, 6 widening",
+           "pp_itsmc_robust only: 0 its defaults; one fix changed alone: 1 leakage off, "
+           "2 phi cap off, 3 dead band from the sensors off, 4 conditional integration on "
+           "(anti_windup = true), 5 s(0) = 0 off, 6 saturation compensator off",
            map_rank=12),
     )
 }

@@ -146,13 +146,15 @@ def loop_options(cfg: SweepConfig, s: Sample) -> dict[str, Any]:
 #: ``qd_estimator`` codes of a sweep.
 QD_ESTIMATORS = ("measured", "difference", "levant")
 
-#: ``robust_ablation`` codes: the fix switched off, as PpItsmcRobust keywords.
+#: ``robust_ablation`` codes: one fix changed from its default, as PpItsmcRobust
+#: keywords (4 adds conditional integration, off by default; the others
+#: switch a fix off).
 ABLATIONS: tuple[dict[str, Any], ...] = (
     {},
     {"leakage": 0.0},
     {"phi_cap": 0.0},
     {"dead_band_z": 0.0},
-    {"anti_windup": False},
+    {"anti_windup": True},
     {"zero_initial_surface": False},
     {"widen_recovery": 0.0},
 )

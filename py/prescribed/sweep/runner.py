@@ -150,8 +150,8 @@ def _run_shard(cfg: SweepConfig, shard: int, mode: str, nthread: int) -> dict[st
                          chunk=cfg.chunk, nthread=1) for m, lp in zip(sim_models, loops)]
     t_step = time.perf_counter() - t1
     widen = _widening(res, ctrl, loops, cfg.n)
-    for r, (peak, ret) in zip(res, widen):
-        r.metrics["widen_peak"], r.metrics["widen_return"] = peak, ret
+    for r, (peak, ret, bound) in zip(res, widen):
+        r.metrics["widen_peak"], r.metrics["widen_return"], r.metrics["widen_bound"] = peak, ret, bound
     cat = lambda f: np.concatenate([np.asarray(f(r)) for r in res])  # noqa: E731
     return {
         "shard": shard,
@@ -181,30 +181,37 @@ def _run_shard(cfg: SweepConfig, shard: int, mode: str, nthread: int) -> dict[st
     }
 
 
-def _widening(res: list, ctrl: list[str], loops: list, n: int) -> list[tuple[np.ndarray, np.ndarray]]:
+#: Fields per joint of ``pp_itsmc_robust``'s flat state (docs/pp_itsmc_robust.md, "State").
+ROBUST_FIELDS = 19
+
+
+def _widening(res: list, ctrl: list[str], loops: list, n: int) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """Per batch, ``pp_itsmc_robust``'s envelope widening read from its final
     state in userdata (NaN for the other controllers): the peak widening w
-    (psi~ = (1 + w) psi) and the time from the last saturated call to the
+    (psi~ = psi + w psi_inf), the time from the last saturated call to the
     last call with w > 1e-3 (0: never widened after it; inf: not back at
-    the end). Layout: docs/pp_itsmc_robust.md, "State"."""
+    the end) and the stated return time after the last saturated call
+    (0: never saturated). Layout: docs/pp_itsmc_robust.md, "State"."""
     out = []
     k = 0
     for r in res:
         m = r.nsim
         peak = np.full((m, n), np.nan)
         ret = np.full((m, n), np.nan)
+        bound = np.full((m, n), np.nan)
         lay = layout(n, max(int(lp.delay_steps) for lp in loops[k:k + m]))
         off = int(lay["blocks"]["state"][0])
         for j in range(m):
             if ctrl[k + j] != "pp_itsmc_robust":
                 continue
-            st = r.userdata[j, off:off + 2 + 12 * n]
+            st = r.userdata[j, off:off + 2 + ROBUST_FIELDS * n]
             block = lambda b: st[2 + b * n:2 + (b + 1) * n]  # noqa: E731
             w, w_peak, t_sat, t_wide = block(7), block(9), block(10), block(11)
             peak[j] = w_peak
             back = np.where(t_wide > t_sat, t_wide - t_sat, 0.0)
             ret[j] = np.where(w > 1e-3, np.inf, np.where(t_sat < 0, 0.0, back))
-        out.append((peak, ret))
+            bound[j] = block(15)
+        out.append((peak, ret, bound))
         k += m
     return out
 

@@ -62,7 +62,7 @@ __all__ = [
 METRICS = (
     "rmse", "rmse_ss", "max_abs_error", "max_abs_error_ss", "iae", "settling_time",
     "envelope_margin", "chattering_ss", "control_energy", "peak_torque",
-    "widen_peak", "widen_return",
+    "widen_peak", "widen_return", "widen_bound",
 )
 #: Aggregates over joints: (column, metric, reduction).
 HEADLINE = (
@@ -74,6 +74,7 @@ HEADLINE = (
     ("settling_time_max", "settling_time", "max"),
     ("widen_peak_max", "widen_peak", "max"),
     ("widen_return_max", "widen_return", "max"),
+    ("widen_bound_max", "widen_bound", "max"),
 )
 STATUS_COLUMNS = ("status", "t_end", "exit_joint", "exit_e", "exit_psi", "exit_v", "steps",
                   "envelope_ratio", "envelope_held", "envelope_ratio_ss")
