@@ -377,7 +377,7 @@ impl Controller for PpItsmcRobust {
         // Fix 5: the compensator runs when it has a clamp to compensate.
         let omega = p.widen_recovery;
         let compensate = omega > 0.0 && p.torque_limit.is_some();
-        let disc = Discretised::new(if compensate { omega } else { 1.0 }, dt);
+        let disc = compensate.then(|| Discretised::new(omega, dt));
         let kappa = p.surface_offset_decay;
         let offset_decay = if kappa > 0.0 {
             (-kappa * dt).exp()
@@ -401,7 +401,7 @@ impl Controller for PpItsmcRobust {
             let prev = &self.joints[i];
             let p0 = self.psi[i].eval_decay(decay);
             let step = &mut self.last_next[i];
-            let (chi, chid, qdd_r) = if compensate {
+            let (chi, chid, qdd_r) = if let Some(disc) = &disc {
                 let (chi, chid) = disc.step(prev.chi, prev.chid, prev.da);
                 (
                     chi,

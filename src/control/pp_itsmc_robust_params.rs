@@ -76,8 +76,8 @@ pub struct PpItsmcRobustParams {
     /// value of the surface integral.
     pub surface_offset_decay: f64,
     /// Fix 5, saturation compensator: natural frequency omega, 1/s, of the
-    /// critically damped auxiliary system `chi'' = -2 omega chi' - omega^2 chi
-    /// + M^-1 (sat(tau) - tau)` whose chi widens the envelope to
+    /// critically damped auxiliary system
+    /// `chi'' = -2 omega chi' - omega^2 chi + M^-1 (sat(tau) - tau)`, whose chi widens the envelope to
     /// `psi + |chi|` while a torque saturates and returns to 0 at this rate
     /// afterwards (`super::saturation_compensator`); needs `torque_limit`
     /// [0: off].

@@ -106,3 +106,33 @@ def test_instep_matches_the_python_loop_bit_for_bit_with_sensing(case):
     assert a.status == b.status == "ok"
     for col in ("tau1", "tau2", "tau3", "q1", "q3"):
         assert np.array_equal(a.log[col], b.log[col]), col
+
+
+def test_torque_limit_widens_only_after_a_clamp_and_returns_in_the_stated_time(case):
+    """Under a 150 N m limit on the MuJoCo plant (mass x1.3, friction and
+    disturbance): the paper's PP-ITSMC leaves psi; the robust controller's
+    true error stays inside the widened envelope psi + w psi_inf at every
+    step, w rises only at a step that follows a clamped one, and w is back
+    below 1e-3 within the stated return time of the last clamp."""
+    cfg, cfg_dict, arm, *_ = case
+    loop = dict(torque_limit=150.0)
+    paper, _ = _run(case, cfg.pp_itsmc(arm), **loop)
+    assert paper.status == "envelope_exit", paper.status
+    robust = pp.PpItsmcRobust(arm, **{**cfg_dict["pp_itsmc"], "torque_limit": 150.0})
+    res, cl = _run(case, robust, **loop)
+    assert res.status == "ok" and res.data.shape[0] == STEPS
+    col = lambda name: np.stack([res.log[f"{name}{i}"] for i in (1, 2, 3)], 1)  # noqa: E731
+    e, psi, w, sat = col("e"), col("psi"), col("widen"), col("saturated")
+    psi_inf = np.asarray(cfg_dict["pp_itsmc"]["psi_inf"], dtype=float)
+    assert w.max() > 1.0 and np.any(np.abs(e) >= psi)  # it did widen, and e left psi
+    assert np.all(np.abs(e) < psi + w * psi_inf)
+    rises = np.any(w[1:] > w[:-1], axis=1)
+    clamped_before = np.any(sat[:-1] == 1.0, axis=1)
+    assert np.all(clamped_before[rises]), "w rose at a step that did not follow a clamp"
+    # The loop's state starts with its controller's: the widening report of the run.
+    robust.set_state(cl.state()[:len(robust.state())])
+    t = res.log["t"]
+    for j, rep in enumerate(robust.widening()):
+        assert rep["returned"], rep
+        back = t[np.nonzero(w[:, j] > 1e-3)[0].max()]
+        assert back - rep["last_saturated"] <= rep["return_bound"] + 1e-9, rep

@@ -35,7 +35,7 @@ __all__ = ["comparison_markdown", "write_comparison", "LOOP_PARAMETERS"]
 
 #: The loop imperfections tabulated one at a time (when the sweep varies them).
 LOOP_PARAMETERS = ("noise_q", "noise_qd", "delay_steps", "torque_limit", "control_period",
-                   "encoder_bits", "qd_estimator", "robust_ablation")
+                   "encoder_bits", "qd_estimator", "robust_ablation", "compensator_omega")
 
 
 def _frac(k: int, n: int) -> str:
@@ -148,6 +148,25 @@ def _feasibility_lines(d: dict[str, np.ndarray], cfg: SweepConfig) -> list[str]:
     return lines
 
 
+def _compensator_lines(d: dict[str, np.ndarray]) -> list[str]:
+    """pp_itsmc_robust's outcomes per compensator omega (and per ablation code
+    where that varies too), torque-limited runs only."""
+    robust = (d["controller"] == "pp_itsmc_robust") & np.isfinite(d["torque_limit"])
+    codes = np.unique(d["robust_ablation"]) if "robust_ablation" in d else np.array([0.0])
+    lines = ["", "## Per compensator omega (pp_itsmc_robust, torque-limited runs)", "",
+             "| omega (1/s) | change from the defaults | runs | kept psi | widened and back | "
+             "outside psi otherwise | exits |", "|---:|---|---:|---|---|---:|---:|"]
+    for w in np.unique(d["compensator_omega"]):
+        for c in codes:
+            sel = robust & (d["compensator_omega"] == w)
+            if "robust_ablation" in d:
+                sel &= d["robust_ablation"] == c
+            o = _outcomes(d, sel)
+            lines.append(f"| {w:g} | {_value('robust_ablation', float(c))} | {o['n']} | {_frac(o['held'], o['n'])} | "
+                         f"{_back(o)} | {o['not_back']} | {o['exits']} |")
+    return lines
+
+
 def comparison_markdown(folder: Path, cfg: SweepConfig | None = None) -> str:
     d = read_summary(folder / "summary.csv")
     present = set(d["controller"])
@@ -195,9 +214,11 @@ def comparison_markdown(folder: Path, cfg: SweepConfig | None = None) -> str:
             lines.append("| " + " | ".join(row) + " |")
     if cfg is not None:
         lines += _feasibility_lines(d, cfg)
+    if "compensator_omega" in d and np.unique(d["compensator_omega"]).size > 1:
+        lines += _compensator_lines(d)
     if "robust_ablation" in d and np.unique(d["robust_ablation"]).size > 1:
         lines += ["", "## Ablation (pp_itsmc_robust, one fix changed alone)", "",
-                  "| fix off | runs | kept psi | widened and back | outside psi, not back | exits | RMS e ss median | chattering median | peak torque median |",
+                  "| change from the defaults | runs | kept psi | widened and back | outside psi otherwise | exits | RMS e ss median | chattering median | peak torque median |",
                   "|---|---:|---|---:|---:|---:|---:|---:|---:|"]
         for v in np.unique(d["robust_ablation"]):
             sel = (d["controller"] == "pp_itsmc_robust") & (d["robust_ablation"] == v)

@@ -154,6 +154,10 @@ PARAMETERS: dict[str, ParamInfo] = {
            "2 phi cap off, 3 dead band from the sensors off, 4 conditional integration on "
            "(anti_windup = true), 5 s(0) = 0 off, 6 saturation compensator off",
            map_rank=12),
+        _p("compensator_omega", 19, "scalar", False, 0.0, False, _INF, True, "1/s",
+           "pp_itsmc_robust only: the saturation compensator's natural frequency omega "
+           "(widen_recovery; 0: off); not named: the controller's default",
+           default=None, map_rank=13),
     )
 }
 

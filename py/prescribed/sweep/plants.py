@@ -182,6 +182,8 @@ def robust_options(cfg: SweepConfig, s: Sample, loop: ClosedLoop) -> dict[str, A
     lim = s.scalar("torque_limit")
     if math.isfinite(lim):
         kw["torque_limit"] = lim
+    if "compensator_omega" in s.values:
+        kw["widen_recovery"] = s.scalar("compensator_omega")
     kw.update(ABLATIONS[int(s.scalar("robust_ablation"))])
     return kw
 

@@ -1,13 +1,13 @@
 <!--
-  prescribed sweep 'ablation of pp_itsmc_robust' (sweep_ablation.toml), sample 137 of 448, seed 13
-  sampled parameters: mass_scale = 1.3009584708172968, com_shift_1_x = 0.016548641037459143, com_shift_1_y = 0.002129001855280151, com_shift_1_z = 0.00506726727686834, com_shift_2_x = 0.018208163539226958, com_shift_2_y = 0.01643036336902947, com_shift_2_z = 0.009327459902020437, com_shift_3_x = -0.011454324356272746, com_shift_3_y = -0.002193461098532972, com_shift_3_z = -0.009684831925597522, payload_mass = 3.6699396133388573, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 0.5472804498456527, disturbance_scale = 2.5633356397024305, frequency_scale = 0.7099308796711038, noise_q = 0.0, noise_qd = 0.0, delay_steps = 2.0, torque_limit = 200.0, control_period = 1.0, encoder_bits = 0.0, qd_estimator = 0.0, robust_ablation = 4.0
+  prescribed sweep "17-bit encoder, q' estimated, 1 ms" (sweep_encoder.toml), sample 21 of 400, seed 17
+  sampled parameters: mass_scale = 0.6354554187596141, com_shift_1_x = 0.010298731572037508, com_shift_1_y = -0.013264025730396995, com_shift_1_z = -0.011792394164042683, com_shift_2_x = 0.009053644013875123, com_shift_2_y = -0.0006400153470800433, com_shift_2_z = 0.008513338316139565, com_shift_3_x = -0.006997036773058089, com_shift_3_y = 0.0019395274255859316, com_shift_3_z = 0.012489172072347841, payload_mass = 0.1081172885655074, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 1.295454911317449, disturbance_scale = 2.8366355688633567, frequency_scale = 1.177538649421454, noise_q = 0.0, noise_qd = 0.0, delay_steps = 0.0, torque_limit = inf, control_period = 1.0, encoder_bits = 17.0, qd_estimator = 2.0, robust_ablation = 0.0
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
-       friction_scale = 0.5472804498456527
-       disturbance_scale = 2.5633356397024305
-       frequency_scale = 0.7099308796711038
+       friction_scale = 1.295454911317449
+       disturbance_scale = 2.8366355688633567
+       frequency_scale = 1.177538649421454
        
        [friction_model]
        coulomb = [0.01, 0.01, 0.01]
@@ -18,15 +18,15 @@
        frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
        state_gain = [3.0, 2.0, 3.0]
        state_exponent = 0.8
-  loop (not in this file): noise_q = 0.0, noise_qd = 0.0, delay_steps = 2, control_period = 1, seed = 40517468158543, torque_limit = 200.0
-  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 137
+  loop (not in this file): noise_q = 0.0, noise_qd = 0.0, delay_steps = 0, control_period = 1, seed = 1747802491256684, encoder_counts = 131072, qd_estimator = 'levant'
+  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 21
 -->
 <mujoco model="arm3dof">
   <compiler angle="radian" inertiafromgeom="false" autolimits="false" />
   <option timestep="0.001">
     <flag contact="disable" autoreset="disable" />
   </option>
-  <size nuserdata="245" nkey="1" />
+  <size nuserdata="263" nkey="1" />
   <default>
     <joint limited="false" />
     <geom contype="0" conaffinity="0" group="1" density="0" />
@@ -43,16 +43,16 @@
   <worldbody>
     <geom name="base_plate" size="0.14 0.01" pos="0 0 0.01" type="cylinder" material="base_mat" />
     <body name="link1">
-      <inertial pos="0.016548641037459143 0.002129001855280151 0.23006726727686835" mass="26.019169416345935" diaginertia="0.48070415496699115 0.48070415496699115 0.083261342132307" />
+      <inertial pos="0.010298731572037508 -0.013264025730396995 0.21320760583595733" mass="12.709108375192281" diaginertia="0.23480077723167742 0.23480077723167742 0.0406691468006153" />
       <joint name="joint1" />
       <geom name="link1_geom" size="0.08 0.225" pos="0 0 0.225" quat="0 1 0 0" type="cylinder" material="link1_mat" />
       <body name="link2" pos="0 0 0.45">
-        <inertial pos="0.31820816353922693 0.01643036336902947 0.009327459902020437" mass="19.514377062259452" diaginertia="0.024392971327824312 0.5976277975316957 0.5976277975316957" />
+        <inertial pos="0.30905364401387514 -0.0006400153470800433 0.008513338316139565" mass="9.531831281394211" diaginertia="0.011914789101742764 0.2919123329926977 0.2919123329926977" />
         <joint name="joint2" axis="0 -1 0" />
         <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
         <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
         <body name="link3" pos="0.6 0 0">
-          <inertial pos="0.35707392265294247 -0.0017108412335622495 -0.007553910944449446" mass="16.679524321511824" fullinertia="0.010689926571298674 0.6734288776558521 0.6731741629493664 -0.0019555232877955424 -0.008634260430494256 -6.080799940098912e-05" />
+          <inertial pos="0.29813887139370854 0.001907080093685141 0.012280234417715228" mass="6.462671476161648" fullinertia="0.005100625202297169 0.20321430940985313 0.20319812737346998 6.329920596078179e-05 0.00040760169970185554 -2.5751215177741044e-06" />
           <joint name="joint3" axis="0 -1 0" />
           <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
           <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />

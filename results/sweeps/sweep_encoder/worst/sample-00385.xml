@@ -1,13 +1,13 @@
 <!--
-  prescribed sweep 'harsh: far plants and an imperfect loop' (sweep_harsh.toml), sample 88 of 1080, seed 7
-  sampled parameters: mass_scale = 1.9090368550788295, com_shift_1_x = -0.02169325843423953, com_shift_1_y = 0.0005902724484484566, com_shift_1_z = 0.0002489108214143298, com_shift_2_x = -0.003852622027671857, com_shift_2_y = 0.001184783693954506, com_shift_2_z = 0.0029874463676858756, com_shift_3_x = -0.025830785481651044, com_shift_3_y = -0.003532083922693759, com_shift_3_z = -0.005132602946274425, payload_mass = 2.976376752468936, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 1.6418658051614978, disturbance_scale = 1.922707243929752, frequency_scale = 1.0457105187725986, noise_q = 1e-05, noise_qd = 0.0, delay_steps = 2.0, torque_limit = 300.0, control_period = 1.0, encoder_bits = 0.0, qd_estimator = 0.0, robust_ablation = 0.0
+  prescribed sweep "17-bit encoder, q' estimated, 1 ms" (sweep_encoder.toml), sample 385 of 400, seed 17
+  sampled parameters: mass_scale = 0.832018324309114, com_shift_1_x = -0.0028773360223418184, com_shift_1_y = -0.003911966091600624, com_shift_1_z = -0.021221893118222927, com_shift_2_x = 0.0010760571870537883, com_shift_2_y = 0.02037462456119556, com_shift_2_z = -0.0006891786427229349, com_shift_3_x = 0.011615760442403656, com_shift_3_y = -0.008829143487274012, com_shift_3_z = 0.004646493768845839, payload_mass = 0.5584024614940958, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 0.6572033854766275, disturbance_scale = 2.9809012495989347, frequency_scale = 0.9777851714431608, noise_q = 0.0, noise_qd = 0.0, delay_steps = 0.0, torque_limit = inf, control_period = 1.0, encoder_bits = 17.0, qd_estimator = 2.0, robust_ablation = 0.0
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
-       friction_scale = 1.6418658051614978
-       disturbance_scale = 1.922707243929752
-       frequency_scale = 1.0457105187725986
+       friction_scale = 0.6572033854766275
+       disturbance_scale = 2.9809012495989347
+       frequency_scale = 0.9777851714431608
        
        [friction_model]
        coulomb = [0.01, 0.01, 0.01]
@@ -18,15 +18,15 @@
        frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
        state_gain = [3.0, 2.0, 3.0]
        state_exponent = 0.8
-  loop (not in this file): noise_q = 1e-05, noise_qd = 0.0, delay_steps = 2, control_period = 1, seed = 263237915350522, torque_limit = 300.0
-  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 88
+  loop (not in this file): noise_q = 0.0, noise_qd = 0.0, delay_steps = 0, control_period = 1, seed = 988087207857563, encoder_counts = 131072, qd_estimator = 'levant'
+  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 385
 -->
 <mujoco model="arm3dof">
   <compiler angle="radian" inertiafromgeom="false" autolimits="false" />
   <option timestep="0.001">
     <flag contact="disable" autoreset="disable" />
   </option>
-  <size nuserdata="245" nkey="1" />
+  <size nuserdata="263" nkey="1" />
   <default>
     <joint limited="false" />
     <geom contype="0" conaffinity="0" group="1" density="0" />
@@ -43,16 +43,16 @@
   <worldbody>
     <geom name="base_plate" size="0.14 0.01" pos="0 0 0.01" type="cylinder" material="base_mat" />
     <body name="link1">
-      <inertial pos="-0.02169325843423953 0.0005902724484484566 0.22524891082141432" mass="38.18073710157659" diaginertia="0.7053891179516275 0.7053891179516275 0.1221783587250451" />
+      <inertial pos="-0.0028773360223418184 -0.003911966091600624 0.20377810688177708" mass="16.64036648618228" diaginertia="0.30743077083221765 0.30743077083221765 0.0532491727557833" />
       <joint name="joint1" />
       <geom name="link1_geom" size="0.08 0.225" pos="0 0 0.225" quat="0 1 0 0" type="cylinder" material="link1_mat" />
       <body name="link2" pos="0 0 0.45">
-        <inertial pos="0.29614737797232815 0.001184783693954506 0.0029874463676858756" mass="28.63555282618244" diaginertia="0.03579444103272805 0.8769638053018373 0.8769638053018373" />
+        <inertial pos="0.30107605718705377 0.02037462456119556 -0.0006891786427229349" mass="12.48027486463671" diaginertia="0.015600343580795888 0.38220841772949926 0.38220841772949926" />
         <joint name="joint2" axis="0 -1 0" />
         <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
         <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
         <body name="link3" pos="0.6 0 0">
-          <inertial pos="0.31811747973909854 -0.0030556741789458577 -0.004440314170607547" mass="22.066745303257232" fullinertia="0.015372251296500501 0.8537833447773007 0.8537476357806884 -0.00296337807556076 -0.004306195258788851 -4.6680190206903356e-05" />
+          <inertial pos="0.32975316144106726 -0.008273850603900455 0.004354261014196579" mass="8.878585704585236" fullinertia="0.006708236085264182 0.29646392442172204 0.2964934186631896 -0.0013323751404465919 0.0007011861112885382 2.1467444952426886e-05" />
           <joint name="joint3" axis="0 -1 0" />
           <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
           <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />
