@@ -617,8 +617,15 @@ _SHIPPED = {
     "sweep_harsh.toml": (1000, {"ITSMC", "PP-ITSMC", "PP-ITSMC-ROBUST"}),
     "sweep_plant_limits.toml": (1000, {"ITSMC", "PP-ITSMC"}),
     "sweep_sensing.toml": (360, {"ITSMC", "PP-ITSMC", "PP-ITSMC-ROBUST"}),
-    "sweep_ablation.toml": (448, {"PP-ITSMC-ROBUST"}),
+    "sweep_ablation.toml": (1792, {"PP-ITSMC-ROBUST"}),
+    "sweep_encoder.toml": (400, {"ITSMC", "PP-ITSMC", "PP-ITSMC-ROBUST"}),
+    "sweep_compensator.toml": (1152, {"PP-ITSMC-ROBUST"}),
 }
+
+
+def test_every_shipped_sweep_is_smoke_tested():
+    shipped = {p.name for p in (ROOT / "py" / "prescribed" / "configs").glob("sweep_*.toml")}
+    assert shipped == set(_SHIPPED), shipped ^ set(_SHIPPED)
 
 
 @pytest.mark.parametrize("name", list(_SHIPPED))

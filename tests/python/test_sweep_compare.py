@@ -1,0 +1,116 @@
+"""The robust controller's comparison tables (``python -m prescribed.sweep.compare``)
+on a small torque-limited sweep: every count of the tables is recomputed
+from summary.csv; the outcome classes add up to the runs; the feasibility
+prediction is MuJoCo's inverse dynamics of each sample's true plant minus the
+injected effects; and the stated return time covers every run that widened
+and came back."""
+
+from __future__ import annotations
+
+import re
+import textwrap
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from prescribed.sweep import compare, plants
+from prescribed.sweep.config import load_sweep_config
+from prescribed.sweep.runner import run_sweep
+from prescribed.sweep.sampling import draw_sample
+from prescribed.sweep.summary import read_summary
+
+ROOT = Path(__file__).resolve().parents[2]
+PAPER = ROOT / "py" / "prescribed" / "configs" / "paper.toml"
+
+
+@pytest.fixture(scope="module")
+def swept(tmp_path_factory):
+    d = tmp_path_factory.mktemp("cmp")
+    (d / "s.toml").write_text(textwrap.dedent(f"""
+        [sweep]
+        seed = 3
+        samples = 8
+        controllers = ["pp_itsmc", "pp_itsmc_robust"]
+        experiment = "{PAPER.as_posix()}"
+        duration = 1.5
+        transient = 0.5
+        [params]
+        mass_scale = {{ dist = "uniform", low = 1.0, high = 1.6 }}
+        payload_mass = {{ dist = "uniform", low = 0.0, high = 3.0 }}
+        torque_limit = {{ dist = "grid", values = [inf, 150.0] }}
+        compensator_omega = {{ dist = "grid", values = [10.0, 20.0] }}
+    """))
+    cfg = load_sweep_config(d / "s.toml")
+    run_sweep(cfg, d / "out", progress=False, figures=False, report=False)
+    compare.write_comparison(d / "out", d / "s.toml")
+    return cfg, d / "out", read_summary(d / "out" / "summary.csv")
+
+
+def _row(md: str, section: str, first: str) -> list[str]:
+    part = md.split(f"## {section}", 1)[1].split("\n## ", 1)[0]
+    for line in part.splitlines():
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        if cells and cells[0] == first:
+            return cells
+    raise AssertionError(f"no row {first!r} in {section!r}")
+
+
+def test_outcomes_add_up_and_match_the_summary(swept):
+    cfg, out, d = swept
+    md = (out / "comparison.md").read_text()
+    for label, key in (("PP-ITSMC", "pp_itsmc"), ("PP-ITSMC-ROBUST", "pp_itsmc_robust")):
+        cells = _row(md, "All runs", label)
+        sel = d["controller"] == label
+        n, held = int(cells[1]), int(cells[2].split("/")[0])
+        back = int(cells[3].split()[0])
+        assert n == sel.sum() == 8
+        assert held == int(d["envelope_held"][sel].sum())
+        assert held + back + int(cells[4]) + int(cells[5]) == n
+        assert int(cells[5]) == int((d["status"][sel] != "ok").sum())
+    # Only the robust controller widens; the paper's never counts as back.
+    assert _row(md, "All runs", "PP-ITSMC")[3] == "0"
+
+
+def test_widened_runs_are_back_within_the_stated_time(swept):
+    _, _, d = swept
+    sel = (d["controller"] == "PP-ITSMC-ROBUST") & np.isfinite(d["torque_limit"])
+    ok = sel & (d["status"] == "ok") & (d["widen_peak_max"] > 0) & np.isfinite(d["widen_return_max"])
+    assert ok.any(), "no run widened and came back: the test plant is too easy"
+    assert np.all(d["widen_return_max"][ok] <= d["widen_bound_max"][ok] + 1e-9)
+    # No torque limit: never widened, no bound.
+    free = (d["controller"] == "PP-ITSMC-ROBUST") & ~np.isfinite(d["torque_limit"])
+    assert np.all(d["widen_peak_max"][free] == 0.0) and np.all(d["widen_bound_max"][free] == 0.0)
+
+
+def test_feasibility_is_the_true_plant_inverse_dynamics_minus_the_effects(swept):
+    cfg, out, d = swept
+    peaks = compare.reference_torque_peaks(cfg, [0, 1], step=0.05)
+    setup = plants.Setup(cfg)
+    for i in (0, 1):
+        s = draw_sample(cfg, i)
+        m = plants.build_model(cfg, s)
+        eff = plants.plant_effects(cfg, s)
+        data = mujoco.MjData(m)
+        best = 0.0
+        for t in np.arange(0.0, cfg.duration, 0.05):
+            q, qd, qdd = setup.reference.reference(float(t))
+            data.qpos[:], data.qvel[:], data.qacc[:] = q, qd, qdd
+            mujoco.mj_inverse(m, data)
+            best = max(best, float(np.max(np.abs(data.qfrc_inverse - eff.applied(float(t), q, qd)))))
+        assert peaks[i] == pytest.approx(best, rel=1e-12)
+    md = (out / "comparison.md").read_text()
+    rows = [_row(md, "Under a torque limit", k) for k in ("infeasible", "feasible")]
+    assert sum(int(r[1]) for r in rows) == int(((d["controller"] == "PP-ITSMC-ROBUST")
+                                               & np.isfinite(d["torque_limit"])).sum())
+    assert re.search(r"needs at most [0-9.]+ N m", md)
+
+
+def test_per_omega_table_covers_every_setting(swept):
+    _, out, d = swept
+    md = (out / "comparison.md").read_text()
+    for w in (10, 20):
+        cells = _row(md, "Per compensator omega", str(w))
+        sel = (d["controller"] == "PP-ITSMC-ROBUST") & np.isfinite(d["torque_limit"]) & (d["compensator_omega"] == w)
+        assert int(cells[2]) == sel.sum()
