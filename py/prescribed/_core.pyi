@@ -331,6 +331,7 @@ class PpItsmcRobust(Controller):
         zero_initial_surface: bool = ...,
         surface_offset_decay: float = ...,
         widen_recovery: float = ...,
+        compensator_delay: int = ...,
     ) -> PpItsmcRobust:
         """Robust PP-ITSMC on the nominal `arm`; keywords: PpItsmc's and the fixes'."""
     @staticmethod
@@ -342,7 +343,8 @@ class PpItsmcRobust(Controller):
     def dead_band(self) -> _F64Array:
         """The dead band delta_s of each joint (fix 2)."""
     def widening(self) -> list[dict[str, Any]]:
-        """Per joint: peak, last_saturated, last_widened (s or None), returned."""
+        """Per joint: peak, last_saturated, last_widened (s or None), returned,
+        return_bound (the stated return time, s after last_saturated)."""
     def sampled_data(self, dt: float, delay: int = 0) -> dict[str, Any]:
         """The phi at which the sampled super-twisting loop (period dt, delay
         in control periods) loses stability: phi_critical, x_critical,

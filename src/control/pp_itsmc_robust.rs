@@ -51,7 +51,10 @@ pub const SIGNAL_BLOCKS: [&str; 13] = [
 pub const WIDEN_RETURNED: f64 = 1e-3;
 
 /// Number of f64 per joint in the flat state.
-const FIELDS: usize = 19;
+const FIELDS: usize = HEAD + 2 * HIST;
+
+/// chi's history: chi of calls k-2 .. k-MAX_DELAY (k-1's is `chi` itself).
+const HIST: usize = compensator::MAX_DELAY - 1;
 
 /// One joint's controller state.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -89,11 +92,14 @@ struct JointState {
     chi_a: f64,
     chid_a: f64,
     t_a: f64,
+    /// chi and chi' of the calls before the latest, newest first.
+    chi_hist: [f64; HIST],
+    chid_hist: [f64; HIST],
 }
 
 impl JointState {
     fn fields(&self) -> [f64; FIELDS] {
-        [
+        let head = [
             self.i_surface,
             self.i_reach,
             self.phi,
@@ -113,7 +119,12 @@ impl JointState {
             self.chi_a,
             self.chid_a,
             self.t_a,
-        ]
+        ];
+        let mut out = [0.0; FIELDS];
+        out[..HEAD].copy_from_slice(&head);
+        out[HEAD..HEAD + HIST].copy_from_slice(&self.chi_hist);
+        out[HEAD + HIST..].copy_from_slice(&self.chid_hist);
+        out
     }
 
     fn from_fields(f: [f64; FIELDS]) -> Self {
@@ -137,6 +148,8 @@ impl JointState {
             chi_a: f[16],
             chid_a: f[17],
             t_a: f[18],
+            chi_hist: std::array::from_fn(|k| f[HEAD + k]),
+            chid_hist: std::array::from_fn(|k| f[HEAD + HIST + k]),
         }
     }
 
@@ -150,6 +163,9 @@ impl JointState {
         }
     }
 }
+
+/// The named fields before the history blocks.
+const HEAD: usize = 19;
 
 const FIELD_NAMES: [&str; FIELDS] = [
     "i_surface",
@@ -171,7 +187,19 @@ const FIELD_NAMES: [&str; FIELDS] = [
     "chi_a",
     "chid_a",
     "t_a",
+    "chi_hist[0]",
+    "chi_hist[1]",
+    "chi_hist[2]",
+    "chid_hist[0]",
+    "chid_hist[1]",
+    "chid_hist[2]",
 ];
+
+/// `[newest, hist[0], .., hist[HIST - 2]]`.
+#[inline]
+fn shifted(hist: &[f64; HIST], newest: f64) -> [f64; HIST] {
+    std::array::from_fn(|k| if k == 0 { newest } else { hist[k - 1] })
+}
 
 /// One joint's values of the latest call, for the logged signals.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -433,8 +461,15 @@ impl Controller for PpItsmcRobust {
             } else {
                 (chi.abs(), (0.0, 0.0, -1.0), prev.return_bound)
             };
-            let e = q[i] - q_ref[i] - chi;
-            let de = qd[i] - qd_ref[i] - chid;
+            // The measured e is d periods old: so is the chi it is compensated by.
+            let d = p.compensator_delay;
+            let (chi_m, chid_m) = match d {
+                0 => (chi, chid),
+                1 => (prev.chi, prev.chid),
+                _ => (prev.chi_hist[d - 2], prev.chid_hist[d - 2]),
+            };
+            let e = q[i] - q_ref[i] - chi_m;
+            let de = qd[i] - qd_ref[i] - chid_m;
             step.psi = p0.psi + widen_abs;
             step.widen = widen_abs / p.psi_inf[i];
             step.chi = chi;
@@ -505,6 +540,8 @@ impl Controller for PpItsmcRobust {
                 chi_a: step.anchor.0,
                 chid_a: step.anchor.1,
                 t_a: step.anchor.2,
+                chi_hist: shifted(&prev.chi_hist, prev.chi),
+                chid_hist: shifted(&prev.chid_hist, prev.chid),
             };
         }
         self.model.rnea_into(

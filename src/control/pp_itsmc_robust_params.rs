@@ -82,6 +82,10 @@ pub struct PpItsmcRobustParams {
     /// afterwards (`super::saturation_compensator`); needs `torque_limit`
     /// [0: off].
     pub widen_recovery: f64,
+    /// The measurement delay, in control periods, the compensator aligns chi
+    /// with: the surface is built on `e - chi(t - d h)`, as the measured e is
+    /// that old; at most [`super::saturation_compensator::MAX_DELAY`].
+    pub compensator_delay: usize,
 }
 
 impl Default for PpItsmcRobustParams {
@@ -115,6 +119,7 @@ impl Default for PpItsmcRobustParams {
             zero_initial_surface: true,
             surface_offset_decay: 10.0,
             widen_recovery: 20.0,
+            compensator_delay: 0,
         }
     }
 }
@@ -167,6 +172,16 @@ impl PpItsmcRobustParams {
                 "cap_delay",
                 self.cap_delay,
                 "must be <= 1000",
+            ));
+        }
+        if self.compensator_delay > super::saturation_compensator::MAX_DELAY {
+            return Err(Error::invalid(
+                "compensator_delay",
+                self.compensator_delay,
+                &format!(
+                    "must be <= {}",
+                    super::saturation_compensator::MAX_DELAY
+                ),
             ));
         }
         for (name, x) in [

@@ -19,6 +19,10 @@
 //! (zero-order hold), so between saturations the sampled chi is the
 //! continuous solution and the bound holds at every call.
 
+/// Largest measurement delay, in control periods, the compensator keeps chi's
+/// history for (`compensator_delay`).
+pub const MAX_DELAY: usize = 4;
+
 /// Exact zero-order-hold discretisation of the compensator over a period `h`:
 /// `[chi, chi']_{k+1} = phi [chi, chi']_k + gamma da_k`.
 #[derive(Debug, Clone, Copy, PartialEq)]

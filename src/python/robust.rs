@@ -32,7 +32,7 @@ pub(crate) fn robust(c: &PyController) -> PyResult<&PpItsmcRobust> {
 
 #[pymethods]
 impl PyPpItsmcRobust {
-    /// Robust PP-ITSMC on the nominal `arm`; keywords: PpItsmc's, and `leakage, phi_cap, cap_delay, dead_band_z, sensor_sigma_q, sensor_sigma_qd, anti_windup, torque_limit, zero_initial_surface, surface_offset_decay, widen_recovery`.
+    /// Robust PP-ITSMC on the nominal `arm`; keywords: PpItsmc's, and `leakage, phi_cap, cap_delay, dead_band_z, sensor_sigma_q, sensor_sigma_qd, anti_windup, torque_limit, zero_initial_surface, surface_offset_decay, widen_recovery, compensator_delay`.
     #[new]
     #[pyo3(signature = (arm, **kwargs))]
     fn new(

@@ -164,8 +164,9 @@ def robust_options(cfg: SweepConfig, s: Sample, loop: ClosedLoop) -> dict[str, A
     """What ``pp_itsmc_robust`` is told about the sample's loop (a designer
     knows the sensors, the latency and the actuators): the largest noise
     figures of q and q' over the joints, the latency in control periods
-    (the delay, plus the difference estimator's lag 1/(2 pi f_c) + h/2), the
-    torque limit; then the sample's ablation."""
+    (the delay, plus the difference estimator's lag 1/(2 pi f_c) + h/2) for
+    the phi cap, the measurement delay in control periods for the saturation
+    compensator, the torque limit; then the sample's ablation."""
     fig = loop.sensor_figures(float(cfg.dt))
     period = int(s.scalar("control_period"))
     h = period * float(cfg.dt)
@@ -178,6 +179,8 @@ def robust_options(cfg: SweepConfig, s: Sample, loop: ClosedLoop) -> dict[str, A
         "sensor_sigma_q": float(np.max(fig["sigma_q"])),
         "sensor_sigma_qd": float(np.max(fig["sigma_qd"])),
         "cap_delay": int(math.ceil(lag - 1e-9)),
+        # The measurement's own age, for the saturation compensator.
+        "compensator_delay": int(round(int(s.scalar("delay_steps")) / period)),
     }
     lim = s.scalar("torque_limit")
     if math.isfinite(lim):
