@@ -34,7 +34,9 @@ from .actuators import MotorReport, is_torque_motor, torque_motors
 __all__ = [
     "PlantError",
     "MujocoPlant",
+    "arm_spec",
     "build_plant_model",
+    "plant_spec",
     "check_kinematics",
     "KinematicsReport",
     "warnings_raised",
@@ -79,15 +81,40 @@ def _add_end_effector_site(spec: mujoco.MjSpec, end_effector: str) -> None:
     new.group = 5  # not drawn by default
 
 
-def _build(
-    params: Optional[mjcf.PlantParams],
-    path: Optional[str | Path],
-    timestep: Optional[float],
-    integrator: Optional[str],
-    nuserdata: Optional[int],
-    end_effector: Optional[str],
-) -> tuple[mujoco.MjModel, Optional[MotorReport]]:
+def arm_spec(path: Optional[str | Path] = None, armature: Optional[float] = None) -> mujoco.MjSpec:
+    """The arm's MJCF as an MjSpec, with ``armature`` (kg m^2, the experiment's
+    ``[model] armature``: the motors' rotor inertia, which the controller
+    knows) added to every hinge's armature.
+
+    The one starting point of both the controllers' nominal model
+    (:meth:`prescribed.Arm.from_mjcf` of its compiled copy, in
+    :func:`prescribed.run.load_arm_config`) and the plant
+    (:func:`plant_spec`), so both see the same armature.
+    """
     spec = mjcf.load_spec(path)
+    if armature is not None:
+        a = float(armature)
+        if not (np.isfinite(a) and a >= 0.0):
+            raise PlantError(f"armature must be finite and >= 0, got {armature!r}")
+        for j in spec.joints:
+            if j.type == mujoco.mjtJoint.mjJNT_HINGE:
+                j.armature = j.armature + a
+    return spec
+
+
+def plant_spec(
+    params: Optional[mjcf.PlantParams] = None,
+    path: Optional[str | Path] = None,
+    timestep: Optional[float] = None,
+    integrator: Optional[str] = None,
+    nuserdata: Optional[int] = None,
+    end_effector: Optional[str] = None,
+    armature: Optional[float] = None,
+) -> tuple[mujoco.MjSpec, Optional[MotorReport]]:
+    """The plant's MjSpec, ready to compile, and what its actuators were
+    rebuilt from (see :func:`build_plant_model`; the spec is what
+    ``--write-mjcf`` writes)."""
+    spec = arm_spec(path, armature)
     if end_effector is not None:
         _add_end_effector_site(spec, end_effector)
     report = None
@@ -117,6 +144,19 @@ def _build(
     spec.option.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_AUTORESET)
     if nuserdata is not None:
         spec.nuserdata = int(nuserdata)
+    return spec, report
+
+
+def _build(
+    params: Optional[mjcf.PlantParams],
+    path: Optional[str | Path],
+    timestep: Optional[float],
+    integrator: Optional[str],
+    nuserdata: Optional[int],
+    end_effector: Optional[str],
+    armature: Optional[float] = None,
+) -> tuple[mujoco.MjModel, Optional[MotorReport]]:
+    spec, report = plant_spec(params, path, timestep, integrator, nuserdata, end_effector, armature)
     try:
         return spec.compile(), report
     except Exception as exc:  # MuJoCo raises ValueError with its own message
@@ -130,6 +170,7 @@ def build_plant_model(
     integrator: Optional[str] = None,
     nuserdata: Optional[int] = None,
     end_effector: Optional[str] = None,
+    armature: Optional[float] = None,
 ) -> mujoco.MjModel:
     """Compile the plant: MJCF -> MjSpec -> motors -> parameters applied -> MjModel.
 
@@ -138,9 +179,11 @@ def build_plant_model(
     are not one gear-1 unlimited torque motor per joint are rebuilt as such
     (:func:`prescribed.actuators.torque_motors`; :meth:`MujocoPlant.build`
     keeps the report and the torque limits). ``end_effector`` names a body
-    (or site) that gets a site ``end_effector`` at its origin.
+    (or site) that gets a site ``end_effector`` at its origin. ``armature``
+    is added to every hinge first (:func:`arm_spec`); ``params`` then
+    perturb that arm.
     """
-    return _build(params, path, timestep, integrator, nuserdata, end_effector)[0]
+    return _build(params, path, timestep, integrator, nuserdata, end_effector, armature)[0]
 
 
 def warnings_raised(d: mujoco.MjData) -> list[str]:
@@ -193,6 +236,7 @@ class MujocoPlant:
         end_effector: Optional[str] = None,
         nominal: Optional[Any] = None,
         kinematics: str = "error",
+        armature: Optional[float] = None,
     ) -> "MujocoPlant":
         """Compile through MjSpec (see :func:`build_plant_model`) and wrap.
 
@@ -200,7 +244,7 @@ class MujocoPlant:
         checked against the plant's (:func:`check_kinematics`, policy
         ``kinematics``: "error", "warn" or "ignore").
         """
-        model, report = _build(params, path, timestep, integrator, nuserdata, end_effector)
+        model, report = _build(params, path, timestep, integrator, nuserdata, end_effector, armature)
         plant = cls(model, report)
         if nominal is not None:
             check_kinematics(nominal, model, policy=kinematics)

@@ -16,11 +16,15 @@ things (``docs/arms.md``):
   MJCF before both the nominal model and the plant are made from it (the
   controller knows its motors).
 
-The plant is the MJCF compiled through MjSpec with every link's mass and
-inertia times ``model.mass_scale``. Torque actuators with a ``ctrlrange``
-(as the robot files have) are unlimited in the plant: the paper's loop is
-ideal, so MuJoCo must not clamp the controller's torque silently; the
-README of the results compares the peak torque with each ``ctrlrange``.
+The plant is the MJCF compiled through MjSpec by the one plant-building
+path, :meth:`prescribed.plant.MujocoPlant.build` (also the sweeps'), with
+every link's mass and inertia times ``model.mass_scale``. Actuators are
+rebuilt as unlimited gear-1 torque motors
+(:func:`prescribed.actuators.torque_motors`), their ``ctrlrange`` (as the
+robot files have) kept as :attr:`MujocoPlant.torque_limit` but not applied:
+the paper's loop is ideal, so neither MuJoCo nor the loop clamps the
+controller's torque; the README of the results compares the peak torque
+with each ``ctrlrange``.
 A reference that leaves a limited joint's range, or where the arm touches
 itself, is refused before the run (:func:`check_reference`). The results
 are those of ``reproduce`` (``prescribed.experiment``).
@@ -29,7 +33,7 @@ are those of ``reproduce`` (``prescribed.experiment``).
 from __future__ import annotations
 
 import tomllib
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Optional
 
@@ -40,7 +44,7 @@ from . import io, mjcf, robots
 from ._core import Arm, ExperimentConfig
 from .experiment import ReproduceResult, run_controllers, write_results
 from .instep import userdata_size
-from .plant import MujocoPlant, PlantError
+from .plant import MujocoPlant, PlantError, arm_spec
 from .resources import display_path, find_config, resolve_relative
 
 __all__ = ["ArmSetup", "check_reference", "load_arm_config", "plant_model", "run"]
@@ -56,6 +60,16 @@ class ArmSetup:
     mjcf_path: Path
     end_effector: Optional[str]
     label: str
+    #: ``[model] robot`` (a name of :func:`prescribed.robots.names`), if given.
+    robot: Optional[str] = None
+    #: ``[model] nominal``, resolved, if given.
+    nominal_path: Optional[Path] = None
+
+    @property
+    def armature(self) -> Optional[float]:
+        """``[model] armature``: rotor inertia added to every hinge (kg m^2), if given."""
+        a = self.cfg_dict["model"].get("armature")
+        return None if a is None else float(a)
 
 
 def load_arm_config(path: str | Path) -> ArmSetup:
@@ -74,56 +88,40 @@ def load_arm_config(path: str | Path) -> ArmSetup:
     if robot is not None and mjcf_key is not None:
         raise PlantError(f"{path}: [model] gives both robot and mjcf; give one")
     if robot is not None:
-        mjcf_path, ee, label = robots.mjcf(robot), robots.robot(robot).end_effector, str(robot)
+        try:
+            mjcf_path, ee, label = robots.mjcf(robot), robots.robot(robot).end_effector, str(robot)
+        except robots.RobotsError as exc:
+            raise PlantError(f"{path}: [model] robot: {exc}") from exc
     elif mjcf_key is not None:
         mjcf_path = resolve_relative(mjcf_key, base)
         label = mjcf_path.stem
     else:
         mjcf_path, label = mjcf.DEFAULT_MJCF, "arm3dof"
-    armature = model.get("armature")
-    if nominal:
-        arm = Arm.from_toml(resolve_relative(nominal, base))
+    nominal_path = resolve_relative(nominal, base) if nominal else None
+    if nominal_path is not None:
+        arm = Arm.from_toml(nominal_path)
     else:
-        spec = _spec(Path(mjcf_path), armature)
-        arm = Arm.from_mjcf(spec.compile(), end_effector=ee)
+        arm = Arm.from_mjcf(arm_spec(Path(mjcf_path), model.get("armature")).compile(), end_effector=ee)
     cfg = ExperimentConfig.from_toml(path, dof=arm.dof)
-    return ArmSetup(cfg, tomllib.loads(cfg.to_toml()), arm, Path(mjcf_path), ee, label)
+    return ArmSetup(cfg, tomllib.loads(cfg.to_toml()), arm, Path(mjcf_path), ee, label,
+                    robot=None if robot is None else str(robot), nominal_path=nominal_path)
 
 
-def _spec(path: Path, armature: Optional[float]) -> mujoco.MjSpec:
-    """The MJCF as an MjSpec, with ``armature`` added to every hinge's."""
-    spec = mjcf.load_spec(path)
-    if armature is not None:
-        for j in spec.joints:
-            if j.type == mujoco.mjtJoint.mjJNT_HINGE:
-                j.armature = j.armature + float(armature)
-    return spec
-
-
-def plant_model(setup: ArmSetup) -> tuple[mujoco.MjModel, np.ndarray]:
-    """The plant (``[model] armature`` added, mass and inertia scaled through MjSpec, the run's time
-    step, userdata for the in-step loop, a site ``end_effector`` on the end
-    effector body when the file has none) and the ``ctrlrange`` its motors
-    had (NaN where unlimited); the motors are left unlimited."""
-    spec = _spec(setup.mjcf_path, setup.cfg_dict["model"].get("armature"))
-    mjcf.apply_params(spec, mjcf.PlantParams(mass_scale=float(setup.cfg_dict["model"]["mass_scale"])))
-    if setup.end_effector is not None and spec.site(mjcf.DEFAULT_SITE) is None:
-        body = spec.body(setup.end_effector)
-        if body is None:
-            raise PlantError(f"{setup.mjcf_path}: no body named {setup.end_effector!r}")
-        body.add_site(name=mjcf.DEFAULT_SITE)
-    limits = []
-    for act in spec.actuators:
-        limited = act.ctrllimited == mujoco.mjtLimited.mjLIMITED_TRUE
-        limits.append(np.abs(np.asarray(act.ctrlrange, float)).max() if limited else np.nan)
-        act.ctrllimited = mujoco.mjtLimited.mjLIMITED_FALSE
-    spec.option.timestep = float(setup.cfg_dict["run"]["dt"])
-    spec.option.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_AUTORESET)
-    spec.nuserdata = userdata_size(setup.arm.dof)
-    try:
-        return spec.compile(), np.asarray(limits)
-    except Exception as exc:
-        raise PlantError(f"{setup.mjcf_path}: {exc}") from exc
+def plant_model(setup: ArmSetup) -> MujocoPlant:
+    """The plant of ``setup`` (:meth:`MujocoPlant.build`: ``[model]
+    armature`` added, a site ``end_effector`` on the end-effector body,
+    the actuators rebuilt as unlimited torque motors, mass and inertia
+    scaled, the run's time step, userdata for the in-step loop). The
+    motors' ``ctrlrange`` is in :attr:`MujocoPlant.torque_limit`; the loop
+    of ``run`` does not apply it (the paper's loop is ideal)."""
+    return MujocoPlant.build(
+        mjcf.PlantParams(mass_scale=float(setup.cfg_dict["model"]["mass_scale"])),
+        setup.mjcf_path,
+        timestep=float(setup.cfg_dict["run"]["dt"]),
+        nuserdata=userdata_size(setup.arm.dof),
+        end_effector=setup.end_effector,
+        armature=setup.armature,
+    )
 
 
 def check_reference(model: mujoco.MjModel, reference: Any, times: np.ndarray) -> None:
@@ -160,7 +158,8 @@ def check_reference(model: mujoco.MjModel, reference: Any, times: np.ndarray) ->
 
 
 def _torque_table(episodes: dict[str, Any], limits: np.ndarray) -> str:
-    """Markdown: peak |tau_i| of each controller against the motors' ctrlrange."""
+    """Markdown: peak |tau_i| of each controller against the motors' ctrlrange
+    (``limits``, ``inf`` where none)."""
     n = len(limits)
     rows = ["| joint | ctrlrange (N m) | " + " | ".join(f"peak \\|τ\\| {k} (N m)" for k in episodes) + " |",
             "|---|---:|" + "---:|" * len(episodes)]
@@ -169,7 +168,7 @@ def _torque_table(episodes: dict[str, Any], limits: np.ndarray) -> str:
         for ep in episodes.values():
             j = ep.columns.index(f"tau{i + 1}")
             cells.append(f"{np.max(np.abs(ep.data[:, j])):.3g}" if ep.data.shape[0] else "-")
-        lim = "none" if np.isnan(limits[i]) else f"{limits[i]:g}"
+        lim = f"{limits[i]:g}" if np.isfinite(limits[i]) else "none"
         rows.append(f"| {i + 1} | {lim} | " + " | ".join(cells) + " |")
     return "\n".join(rows) + "\n"
 
@@ -189,7 +188,7 @@ def run(
     setup = load_arm_config(config)
     if duration is not None:
         cfg = setup.cfg.with_duration(float(duration), setup.arm.dof)
-        setup = ArmSetup(cfg, tomllib.loads(cfg.to_toml()), setup.arm, setup.mjcf_path, setup.end_effector, setup.label)
+        setup = replace(setup, cfg=cfg, cfg_dict=tomllib.loads(cfg.to_toml()))
     with io.staged_output_dir(out, overwrite=overwrite) as staging:
         res = _run_into(staging, setup, config, progress, write_figures, loop)
     res.out = Path(out)
@@ -200,8 +199,8 @@ def _run_into(
     out: Path, setup: ArmSetup, config: str | Path, progress: bool, write_figures: bool, loop: str
 ) -> ReproduceResult:
     """The run and its files, written into the (staging) folder ``out``."""
-    model, limits = plant_model(setup)
-    plant = MujocoPlant(model)
+    plant = plant_model(setup)
+    model = plant.model
     run_cfg = setup.cfg_dict["run"]
     reference = setup.cfg.reference(setup.arm).tabulated(float(run_cfg["dt"]), setup.cfg.steps)
     check_reference(model, reference, np.arange(0, setup.cfg.steps + 1, 10) * float(run_cfg["dt"]))
@@ -237,7 +236,7 @@ def _run_into(
             "\n## Torques against the motors' limits\n\n"
             "The paper's loop is ideal: the plant's motors are unlimited, so that MuJoCo "
             "never clamps the controller's torque silently. Peak torques over the run:\n\n"
-            + _torque_table(episodes, limits)
+            + _torque_table(episodes, plant.torque_limit)
         )
         io.atomic_write_text(readme, text)
     return res

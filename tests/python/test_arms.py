@@ -12,14 +12,15 @@ every logged step on every joint. The committed 20 s results are
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
 from prescribed import robots
 from prescribed.experiment import run_controllers
-from prescribed.plant import MujocoPlant
 from prescribed.resources import CONFIGS_DIR
-from prescribed.run import ArmSetup, check_reference, load_arm_config, plant_model
+from prescribed.run import check_reference, load_arm_config, plant_model
 
 ARMS = {"panda": 7, "iiwa": 7, "ur5e": 6}
 HORIZON = 1.5
@@ -41,11 +42,11 @@ def test_arm_experiment_holds_psi_at_every_step_for_a_short_horizon(name: str) -
     assert full.arm.dof == ARMS[name]
     cfg = full.cfg.with_duration(HORIZON, full.arm.dof)
     cfg_dict = dict(full.cfg_dict, run=dict(full.cfg_dict["run"], duration=HORIZON))
-    setup = ArmSetup(cfg, cfg_dict, full.arm, full.mjcf_path, full.end_effector, full.label)
-    model, limits = plant_model(setup)
-    assert model.nu == setup.arm.dof and limits.shape == (setup.arm.dof,)
+    setup = replace(full, cfg=cfg, cfg_dict=cfg_dict)
+    plant = plant_model(setup)
+    model = plant.model
+    assert model.nu == setup.arm.dof and plant.torque_limit.shape == (setup.arm.dof,)
     assert not model.actuator_ctrllimited.any()  # MuJoCo never clamps the torque silently
-    plant = MujocoPlant(model)
     dt = float(cfg_dict["run"]["dt"])
     reference = cfg.reference(setup.arm).tabulated(dt, cfg.steps)
     t = np.arange(cfg.steps) * dt
@@ -82,7 +83,7 @@ def test_a_reference_into_a_joint_limit_or_a_contact_is_refused() -> None:
     if not _available("iiwa"):
         pytest.skip("robot files not installed")
     setup = load_arm_config(CONFIGS_DIR / "iiwa.toml")
-    model, _ = plant_model(setup)
+    model = plant_model(setup).model
     home = np.array(setup.cfg_dict["reference"]["q_init"])
     beyond = home.copy()
     beyond[3] = -2.2  # joint 4's range is [-2.094, 2.094]
@@ -92,7 +93,7 @@ def test_a_reference_into_a_joint_limit_or_a_contact_is_refused() -> None:
     if not _available("ur5e"):
         pytest.skip("robot files not installed")
     setup = load_arm_config(CONFIGS_DIR / "ur5e.toml")
-    model, _ = plant_model(setup)
+    model = plant_model(setup).model
     home = np.array(setup.cfg_dict["reference"]["q_init"])
     folded = home.copy()
     folded[2] = 3.0  # the elbow folds the forearm onto the upper arm (range +-3.14)
