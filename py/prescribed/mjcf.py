@@ -522,14 +522,34 @@ def _fmt(values) -> str:
     return " ".join(repr(float(v)) for v in np.atleast_1d(values))
 
 
+def _write_frame(elem: ET.Element, obj: object) -> None:
+    """``pos`` and ``quat`` of a written element at full precision (only for
+    a frame given as a quaternion; other orientations, and geoms placed by
+    ``fromto``, are written as given)."""
+    if getattr(obj, "alt").type != mujoco.mjtOrientation.mjORIENTATION_QUAT:
+        return
+    fromto = getattr(obj, "fromto", None)
+    if fromto is not None and np.all(np.isfinite(fromto)):  # a geom placed by fromto
+        return
+    for attr, default in (("pos", [0.0, 0.0, 0.0]), ("quat", [1.0, 0.0, 0.0, 0.0])):
+        value = np.asarray(getattr(obj, attr), dtype=float)
+        try:
+            written = np.array(elem.get(attr, " ".join(map(str, default))).split(), dtype=float)
+        except ValueError:
+            written = np.full(len(default), np.nan)
+        if not np.array_equal(written, value):  # only where the writer lost precision
+            elem.set(attr, _fmt(value))
+
+
 def to_xml(spec: mujoco.MjSpec) -> str:
     """The MJCF text of ``spec``, e.g. to save a perturbed plant.
 
     MuJoCo's writer prints numbers with 6 significant digits; the attributes
     :func:`apply_params` edits (body ``<inertial>`` and joint ``damping``,
-    ``armature``, ``frictionloss``) are rewritten here at full (round-trip)
-    precision, so compiling the returned text reproduces the plant's
-    inertial and joint parameters exactly.
+    ``armature``, ``frictionloss``) and the frames given as quaternions
+    (``pos``, ``quat`` of bodies, geoms, sites, cameras) are rewritten here
+    at full (round-trip) precision, so compiling the returned text
+    reproduces the plant's inertial, joint and kinematic parameters exactly.
 
     Raises:
         MjcfError: MuJoCo cannot write the spec.
@@ -578,5 +598,16 @@ def to_xml(spec: mujoco.MjSpec) -> str:
             for attr in ("armature", "frictionloss"):
                 if attr in je.attrib:
                     je.set(attr, _fmt(getattr(j, attr)))
+    # Frames: MuJoCo writes a quaternion normalised at 6 digits (a file's
+    # "0.924 0 0 -0.383" comes back 1e-7 away); the spec's, at full precision.
+    for e, b in [(world, spec.worldbody), *zip(elems, bodies)]:
+        if e is not world:
+            _write_frame(e, b)
+        for tag, objs in (("geom", b.geoms), ("site", b.sites), ("camera", b.cameras)):
+            kids = [c for c in e if c.tag == tag]
+            if len(kids) != len(objs):
+                raise MjcfError(f"to_xml: cannot match the written {tag}s of body '{b.name}' to the spec")
+            for c, o in zip(kids, objs):
+                _write_frame(c, o)
     ET.indent(root, space="  ")
     return ET.tostring(root, encoding="unicode") + "\n"

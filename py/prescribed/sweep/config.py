@@ -100,6 +100,8 @@ import tomlkit
 from pydantic import ValidationError
 from tomlkit.exceptions import TOMLKitError
 
+from ..mjcf import MjcfError
+from ..plant import PlantError
 from ..resources import CONFIGS_DIR
 from .parameters import NOISE_STREAM, PARAMETERS, ParamInfo, g
 from .schema import (
@@ -160,7 +162,11 @@ class SweepConfig:
     experiment_toml: str
     mjcf_path: str
     mjcf_text: str
-    nominal_toml: Optional[str]
+    nominal_toml: Optional[str]  # the experiment's ``[model] nominal`` file, if any
+    arm_toml: str  # the controllers' nominal arm, resolved (Arm.to_toml)
+    robot: Optional[str]  # ``[model] robot``
+    end_effector: Optional[str]  # the body or site that gets the plant's site "end_effector"
+    armature: Optional[float]  # ``[model] armature``, added to every hinge of plant and nominal
     friction_model: str
     shard_size: int
     worst_cases: int
@@ -233,13 +239,21 @@ class SweepConfig:
     def sha256(self) -> str:
         """Identity of the sweep: canonical JSON of the parsed file (comments
         and layout do not count), the resolved experiment, the MJCF and the
-        nominal model."""
-        identity = {
+        nominal model file; on an arm given by ``[model] robot`` or
+        ``armature`` (or with an end effector), also those and the resolved
+        nominal arm. (A sweep of the built-in arm, whose nominal model
+        follows from the MJCF alone, keeps the hash it had before sweeps
+        took any arm.)"""
+        identity: dict[str, Any] = {
             "sweep": tomllib.loads(self.text),
             "experiment": tomllib.loads(self.experiment_toml),
             "mjcf": self.mjcf_text,
             "nominal": self.nominal_toml,
         }
+        arm = {k: v for k, v in (("robot", self.robot), ("end_effector", self.end_effector),
+                                 ("armature", self.armature)) if v is not None}
+        if arm:
+            identity["arm"] = {**arm, "nominal": self.arm_toml}
         canonical = json.dumps(identity, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
         return hashlib.sha256(canonical.encode()).hexdigest()
 
@@ -358,6 +372,18 @@ def _resolve_file(p: str, base: Path) -> Path:
     return resolve_relative(p, base).resolve()
 
 
+def _arm_setup(exp_path: Path, where: "_Where") -> Any:
+    """The experiment's arm through :func:`prescribed.run.load_arm_config`
+    (the one resolution of ``[model]``); a plant or robot that cannot be
+    had becomes a :class:`SweepConfigError` naming the experiment."""
+    from ..run import load_arm_config
+
+    try:
+        return load_arm_config(exp_path)
+    except (PlantError, MjcfError) as exc:
+        raise where.error(["sweep", "experiment"], str(exc)) from None
+
+
 def _default_maps(varied: list[str]) -> tuple[tuple[str, str], ...]:
     """The first two varied single-column parameters, by their map rank."""
     def rank(c: str) -> int:
@@ -371,8 +397,8 @@ def parse_sweep_config(text: str, source: str = "<string>", base_dir: Optional[P
                        *, _written: Optional[str] = None,
                        _overrides: Optional[dict[str, Any]] = None) -> SweepConfig:
     """Parse and validate a sweep file's text (relative paths against ``base_dir``)."""
-    from .._core import Arm, ExperimentConfig  # the extension validates the experiment
-    from ..mjcf import DEFAULT_MJCF, chain_joints, load_spec
+    from .._core import ExperimentConfig  # the extension validates the experiment
+    from ..mjcf import chain_joints, load_spec
 
     where = _Where(source, _written if _written is not None else text, _overrides)
     base = Path(base_dir) if base_dir is not None else Path.cwd()
@@ -385,15 +411,12 @@ def parse_sweep_config(text: str, source: str = "<string>", base_dir: Optional[P
     exp_path = _resolve_file(exp_raw, base) if isinstance(exp_raw, str) and exp_raw else DEFAULT_EXPERIMENT
     if not exp_path.is_file():
         raise where.error(["sweep", "experiment"], f"experiment file not found: {exp_path}")
-    exp_cfg = ExperimentConfig.from_toml(exp_path)  # raises with the experiment file's line
-    exp = tomllib.loads(exp_cfg.to_toml(resolved=True))
-    model_tbl = tomllib.loads(exp_path.read_text()).get("model", {})
-    nominal_toml = None
-    if model_tbl.get("nominal"):
-        nominal_toml = _resolve_file(model_tbl["nominal"], exp_path.parent).read_text()
-        arm = Arm.from_toml_str(nominal_toml)
-    else:
-        arm = Arm.default()
+    # The arm as `python -m prescribed run` resolves it: robot/mjcf, armature,
+    # end effector, nominal (raises ConfigError with the experiment's line).
+    arm_setup = _arm_setup(exp_path, where)
+    arm = arm_setup.arm
+    exp = tomllib.loads(arm_setup.cfg.to_toml(resolved=True, dof=arm.dof))
+    nominal_toml = arm_setup.nominal_path.read_text() if arm_setup.nominal_path is not None else None
     n = arm.dof
     try:
         f = SweepFile.model_validate(doc, context={"n": n})
@@ -410,9 +433,12 @@ def parse_sweep_config(text: str, source: str = "<string>", base_dir: Optional[P
         raise where.error(["sweep", "dt" if sw.dt is not None else "duration"],
                           f"dt ({g(run['dt'])}) must not exceed duration ({g(run['duration'])})")
     exp_toml = tomli_w.dumps(exp)
-    ExperimentConfig.from_toml_str(exp_toml)
-    mjcf_path = _resolve_file(model_tbl["mjcf"], exp_path.parent) if model_tbl.get("mjcf") else DEFAULT_MJCF
-    nj = len(chain_joints(load_spec(mjcf_path)))
+    ExperimentConfig.from_toml_str(exp_toml, arm.dof)
+    mjcf_path = arm_setup.mjcf_path.resolve()
+    try:
+        nj = len(chain_joints(load_spec(mjcf_path)))
+    except ValueError as exc:
+        raise where.error(["sweep", "experiment"], f"{exp_path}: {exc}") from None
     if nj != n:
         raise SweepConfigError(f"{exp_path}: the plant {mjcf_path} has {nj} joints, the controller's arm {n}")
     dt, duration = float(run["dt"]), float(run["duration"])
@@ -466,6 +492,10 @@ def parse_sweep_config(text: str, source: str = "<string>", base_dir: Optional[P
         mjcf_path=str(mjcf_path),
         mjcf_text=Path(mjcf_path).read_text(),
         nominal_toml=nominal_toml,
+        arm_toml=arm.to_toml(),
+        robot=arm_setup.robot,
+        end_effector=arm_setup.end_effector,
+        armature=arm_setup.armature,
         friction_model=sw.friction_model,
         shard_size=sw.shard_size,
         worst_cases=sw.worst_cases,

@@ -11,12 +11,17 @@
   delay, torque limit, control period, noise seed, encoder, q' estimator);
 - :func:`robust_options`: what ``pp_itsmc_robust`` is told of the loop
   (sensor figures, delay, torque limit) and the sample's ablation;
-- :func:`build_model`: the compiled plant, through
-  :func:`prescribed.plant.build_plant_model` (MjSpec: spec -> parameters ->
-  compile), with the experiment's time step and ``nuserdata`` for the
-  in-step controller;
+- :func:`build_model`: the compiled plant, through the plant-building path
+  of ``run``, :func:`prescribed.plant.build_plant_model` (MjSpec: the arm's
+  MJCF with ``[model] armature`` -> end-effector site -> torque motors ->
+  parameters -> compile), with the experiment's time step and
+  ``nuserdata`` for the in-step controller;
 - :func:`sample_mjcf`: the exact MJCF of a sample (``--write-mjcf``), which
-  compiles to the same model as :func:`build_model`.
+  compiles to the same model as :func:`build_model` (:func:`compile_mjcf`
+  where the arm has asset files);
+- :func:`check_experiment`: the reference checks ``run`` makes;
+- :class:`Setup`: the controllers, the experiment's reference (any
+  ``[reference]`` kind) and the initial state, for any number of joints.
 """
 
 from __future__ import annotations
@@ -33,10 +38,11 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from .. import mjcf
+from .. import mjcf, robots
 from .._core import Arm, ClosedLoop, Controller, ExperimentConfig, PlantEffects, PpItsmcRobust
 from ..instep import userdata_size
-from ..plant import build_plant_model
+from ..plant import PlantError, build_plant_model, plant_spec
+from ..resources import display_path
 from .config import SweepConfig
 from .sampling import Sample, draw_sample
 
@@ -46,6 +52,8 @@ __all__ = [
     "loop_options",
     "build_model",
     "sample_mjcf",
+    "compile_mjcf",
+    "check_experiment",
     "plant_path",
     "controllers",
     "Setup",
@@ -68,14 +76,29 @@ def _materialised(text: str, name: str) -> str:
 
 def plant_path(cfg: SweepConfig) -> str:
     """The MJCF file to compile: the configured one if this machine has it
-    with the same content, else a private copy of the text the sweep carries."""
-    p = Path(cfg.mjcf_path)
-    try:
-        if p.is_file() and p.read_text() == cfg.mjcf_text:
-            return str(p)
-    except OSError:
-        pass
-    return _materialised(cfg.mjcf_text, p.name)
+    with the same content; else, for a ``[model] robot``, that robot's file
+    on this machine (:func:`prescribed.robots.mjcf`) if it has the same
+    content; else a private copy of the text the sweep carries (enough for
+    an MJCF without asset files; a robot's meshes are found only next to
+    its file)."""
+    candidates = [Path(cfg.mjcf_path)]
+    if cfg.robot is not None:
+        try:
+            candidates.append(robots.mjcf(cfg.robot))
+        except robots.RobotsError as exc:
+            raise PlantError(f"sweep {cfg.name!r}: robot {cfg.robot!r}: {exc}") from exc
+    for p in candidates:
+        try:
+            if p.is_file() and p.read_text() == cfg.mjcf_text:
+                return str(p)
+        except OSError:
+            pass
+    if cfg.robot is not None:
+        raise PlantError(
+            f"sweep {cfg.name!r}: robot {cfg.robot!r}: this machine's file {candidates[-1]} differs from the "
+            "one the sweep was configured with: install the same robot package version on every worker"
+        )
+    return _materialised(cfg.mjcf_text, Path(cfg.mjcf_path).name)
 
 
 def _per(v: np.ndarray) -> Any:
@@ -184,10 +207,20 @@ def robust_options(cfg: SweepConfig, s: Sample, loop: ClosedLoop) -> dict[str, A
     return kw
 
 
+def _plant_kwargs(cfg: SweepConfig, s: Sample) -> dict[str, Any]:
+    """The arguments of :func:`prescribed.plant.plant_spec` for sample ``s``."""
+    return {"params": plant_params(cfg, s), "path": plant_path(cfg), "timestep": cfg.dt,
+            "nuserdata": userdata_size(cfg.n, cfg.max_delay), "end_effector": cfg.end_effector,
+            "armature": cfg.armature}
+
+
 def build_model(cfg: SweepConfig, s: Sample) -> mujoco.MjModel:
-    """The sample's compiled plant."""
-    return build_plant_model(plant_params(cfg, s), plant_path(cfg), timestep=cfg.dt,
-                             nuserdata=userdata_size(cfg.n, cfg.max_delay))
+    """The sample's compiled plant: the one plant-building path of ``run``
+    (:func:`prescribed.plant.build_plant_model`: ``[model] armature``, the
+    end-effector site, the actuators as unlimited torque motors, the
+    sample's parameters). The motors' ``ctrlrange`` is not applied (the
+    paper's ideal loop); ``torque_limit`` is the loop's explicit limit."""
+    return build_plant_model(**_plant_kwargs(cfg, s))
 
 
 def _comment(text: str) -> str:
@@ -195,21 +228,18 @@ def _comment(text: str) -> str:
 
 
 def sample_mjcf(cfg: SweepConfig, i: int) -> str:
-    """The exact MJCF of sample ``i``: the plant :func:`build_model` compiles,
-    preceded by a comment with what the MJCF cannot hold (the injected
-    effects and the loop)."""
+    """The exact MJCF of sample ``i``: the spec :func:`build_model` compiles
+    (:func:`prescribed.plant.plant_spec`), preceded by a comment with what
+    the MJCF cannot hold (the injected effects and the loop). Asset files
+    (a robot's meshes) are named as in the arm's file, relative to its
+    folder: :func:`compile_mjcf` compiles the text from anywhere."""
     s = draw_sample(cfg, i)
-    params = plant_params(cfg, s)
-    spec = mjcf.load_spec(plant_path(cfg))
-    mjcf.apply_params(spec, params)
-    # The same options build_plant_model sets.
-    spec.option.timestep = float(cfg.dt)
-    spec.option.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_AUTORESET)
-    spec.nuserdata = userdata_size(cfg.n, cfg.max_delay)
+    spec, _ = plant_spec(**_plant_kwargs(cfg, s))
     xml = mjcf.to_xml(spec)
     row = s.row(cfg)
     eff = plant_effects(cfg, s).to_toml().strip().replace("\n", "\n       ")
     loop = loop_options(cfg, s)
+    arm = f"prescribed.robots.mjcf({cfg.robot!r})" if cfg.robot is not None else display_path(cfg.mjcf_path)
     head = [
         f"prescribed sweep {cfg.name!r} ({Path(cfg.source).name}), sample {i} of {cfg.samples}, seed {cfg.seed}",
         "sampled parameters: " + ", ".join(f"{k} = {v!r}" for k, v in row.items()),
@@ -219,7 +249,36 @@ def sample_mjcf(cfg: SweepConfig, i: int) -> str:
         "loop (not in this file): " + ", ".join(f"{k} = {v!r}" for k, v in loop.items()),
         "rebuild: python -m prescribed sweep CONFIG --write-mjcf " + str(i),
     ]
+    if cfg.robot is not None or spec.meshes:
+        head.append(f"arm: {arm}; asset files are relative to its folder "
+                    "(prescribed.sweep.plants.compile_mjcf(cfg, text) compiles this file from anywhere)")
     return "<!--\n  " + _comment("\n  ".join(head)) + "\n-->\n" + xml
+
+
+def compile_mjcf(cfg: SweepConfig, text: str) -> mujoco.MjModel:
+    """Compile an MJCF text of this sweep (:func:`sample_mjcf`) with its
+    asset files resolved against the arm's folder, as MuJoCo resolves
+    them for the arm's own file."""
+    try:
+        spec = mujoco.MjSpec.from_string(text)
+        spec.modelfiledir = str(Path(plant_path(cfg)).parent)
+        return spec.compile()
+    except Exception as exc:  # MuJoCo raises ValueError with its own message
+        raise PlantError(f"sweep {cfg.name!r}: the MJCF text does not compile: {str(exc).strip()}") from exc
+
+
+def check_experiment(cfg: SweepConfig, every: float = 0.01) -> None:
+    """What ``run`` refuses before it starts, refused before a sweep starts:
+    a reference that leaves a limited joint's range or where the arm
+    touches itself (:func:`prescribed.run.check_reference`, every ``every``
+    seconds, on the nominal plant's kinematics, which no sampled parameter
+    changes). Raises :class:`prescribed.plant.PlantError`."""
+    from ..run import check_reference
+
+    setup = Setup(cfg)
+    model = build_plant_model(path=plant_path(cfg), end_effector=cfg.end_effector, armature=cfg.armature)
+    k = max(1, int(round(every / cfg.dt)))
+    check_reference(model, setup.reference, np.arange(0, setup.steps, k) * float(cfg.dt))
 
 
 class Setup:
@@ -228,11 +287,18 @@ class Setup:
     def __init__(self, cfg: SweepConfig) -> None:
         self.cfg = cfg
         self.exp = ExperimentConfig.from_toml_str(cfg.experiment_toml, cfg.n)
-        self.arm = Arm.from_toml_str(cfg.nominal_toml) if cfg.nominal_toml else Arm.default()
-        # Shared by every simulation of the shard, tabulated on the time grid
-        # (bit-identical to evaluating the IK at every step).
+        self.arm = Arm.from_toml_str(cfg.arm_toml)
+        # The experiment's reference (any [reference] kind; the paper's path
+        # without one), shared by every simulation of the shard, tabulated on
+        # the time grid (bit-identical to evaluating it at every step).
+        # (On MuJoCo's grid of cfg.steps steps, as `run` tabulates it: a
+        # Cartesian reference's IK is solved one IK step beyond the duration.)
         self.steps = int(round(cfg.duration / cfg.dt)) + 1
-        self.reference = self.exp.trajectory(self.arm).tabulated(float(cfg.dt), self.steps)
+        # kind = "paper" (also without a [reference] table) is exp.reference's
+        # IK itself, as the IkTrajectory that PpItsmc.feasibility takes.
+        base = self.exp.trajectory(self.arm) if self.exp.reference_kind == "paper" else self.exp.reference(self.arm)
+        # (Any: an IkTrajectory or a Reference; ClosedLoop and the batch take both.)
+        self.reference: Any = base.tabulated(float(cfg.dt), cfg.steps)
         # The disturbance's sines too, when every sample shares one frequency
         # scale (tables are shared by equal ones; one table per sample would
         # cost memory for little).

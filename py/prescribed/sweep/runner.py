@@ -466,6 +466,7 @@ def run_sweep(
     cfg = config
     out = Path(out)
     t_start = time.perf_counter()
+    plants.check_experiment(cfg)  # what `run` refuses (a reference into a joint limit or a contact)
     _prepare(out, cfg, resume, overwrite)
     todo = [s for s in range(cfg.nshards) if not (resume and shard_path(out, s).is_file()
                                                     and _valid_shard(shard_path(out, s), cfg, s))]
