@@ -36,7 +36,6 @@ __all__ = [
     "MujocoPlant",
     "arm_spec",
     "build_plant_model",
-    "plant_spec",
     "check_kinematics",
     "KinematicsReport",
     "warnings_raised",
@@ -89,7 +88,7 @@ def arm_spec(path: Optional[str | Path] = None, armature: Optional[float] = None
     The one starting point of both the controllers' nominal model
     (:meth:`prescribed.Arm.from_mjcf` of its compiled copy, in
     :func:`prescribed.run.load_arm_config`) and the plant
-    (:func:`plant_spec`), so both see the same armature.
+    (:meth:`MujocoPlant.build`), so both see the same armature.
     """
     spec = mjcf.load_spec(path)
     if armature is not None:
@@ -102,18 +101,15 @@ def arm_spec(path: Optional[str | Path] = None, armature: Optional[float] = None
     return spec
 
 
-def plant_spec(
-    params: Optional[mjcf.PlantParams] = None,
-    path: Optional[str | Path] = None,
-    timestep: Optional[float] = None,
-    integrator: Optional[str] = None,
-    nuserdata: Optional[int] = None,
-    end_effector: Optional[str] = None,
+def _build(
+    params: Optional[mjcf.PlantParams],
+    path: Optional[str | Path],
+    timestep: Optional[float],
+    integrator: Optional[str],
+    nuserdata: Optional[int],
+    end_effector: Optional[str],
     armature: Optional[float] = None,
-) -> tuple[mujoco.MjSpec, Optional[MotorReport]]:
-    """The plant's MjSpec, ready to compile, and what its actuators were
-    rebuilt from (see :func:`build_plant_model`; the spec is what
-    ``--write-mjcf`` writes)."""
+) -> tuple[mujoco.MjModel, Optional[MotorReport], mujoco.MjSpec]:
     spec = arm_spec(path, armature)
     if end_effector is not None:
         _add_end_effector_site(spec, end_effector)
@@ -144,21 +140,8 @@ def plant_spec(
     spec.option.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_AUTORESET)
     if nuserdata is not None:
         spec.nuserdata = int(nuserdata)
-    return spec, report
-
-
-def _build(
-    params: Optional[mjcf.PlantParams],
-    path: Optional[str | Path],
-    timestep: Optional[float],
-    integrator: Optional[str],
-    nuserdata: Optional[int],
-    end_effector: Optional[str],
-    armature: Optional[float] = None,
-) -> tuple[mujoco.MjModel, Optional[MotorReport]]:
-    spec, report = plant_spec(params, path, timestep, integrator, nuserdata, end_effector, armature)
     try:
-        return spec.compile(), report
+        return spec.compile(), report, spec
     except Exception as exc:  # MuJoCo raises ValueError with its own message
         raise PlantError(f"{path or mjcf.DEFAULT_MJCF}: {exc}") from exc
 
@@ -202,6 +185,9 @@ class MujocoPlant:
     model: mujoco.MjModel
     #: What the actuators were rebuilt from (None: they were already motors).
     motors: Optional[MotorReport] = None
+    #: The MjSpec the model was compiled from (by :meth:`build`; what
+    #: ``--write-mjcf`` writes, :func:`prescribed.mjcf.to_xml`).
+    spec: Optional[mujoco.MjSpec] = None
     data: mujoco.MjData = field(init=False)
     site_id: int = field(init=False)
 
@@ -244,8 +230,8 @@ class MujocoPlant:
         checked against the plant's (:func:`check_kinematics`, policy
         ``kinematics``: "error", "warn" or "ignore").
         """
-        model, report = _build(params, path, timestep, integrator, nuserdata, end_effector, armature)
-        plant = cls(model, report)
+        model, report, spec = _build(params, path, timestep, integrator, nuserdata, end_effector, armature)
+        plant = cls(model, report, spec)
         if nominal is not None:
             check_kinematics(nominal, model, policy=kinematics)
         return plant

@@ -3,7 +3,7 @@
 A sweep's experiment is resolved as `python -m prescribed run` resolves it
 (`run.load_arm_config`: robot or MJCF, armature, end effector, nominal
 model, `[reference]`) and its plants are built by the same path
-(`plant.plant_spec`). Checked here: short sweeps on the Panda (7) and the
+(`plant.MujocoPlant.build`). Checked here: short sweeps on the Panda (7) and the
 UR5e (6) through the CLI, PP-ITSMC's |e_i| < psi_i at every logged step of
 its re-run log and its envelope ratio equal to the summary's; a sweep at the
 experiment's own values gives, byte for byte, the logs of `run` (and on the
@@ -290,3 +290,16 @@ def tomllib_reference_q_init(path: Path) -> list[float]:
     import tomllib
 
     return list(tomllib.loads(path.read_text())["reference"]["q_init"])
+
+
+def test_the_shipped_panda_sweep_parses_runs_a_smoke_sample_and_is_its_committed_results(tmp_path):
+    _need("panda")
+    path = CONFIGS_DIR / "sweep_panda.toml"
+    cfg = load_sweep_config(path)
+    assert cfg.robot == "panda" and cfg.n == 7 and cfg.samples >= 64 and not cfg.warnings
+    assert set(cfg.labels) == {"ITSMC", "PP-ITSMC", "PP-ITSMC-ROBUST"}
+    committed = json.loads((ROOT / "results" / "sweeps" / "sweep_panda" / "sweep.json").read_text())
+    assert committed["config_sha256"] == cfg.sha256 and committed["samples"] == cfg.samples
+    res = run_sweep(load_sweep_config(path, samples=2, duration=0.2, transient=0.1), tmp_path / "out",
+                    progress=False, figures=False, report=False, threads=1)
+    assert len(res.summary["sample"]) == 2 * 3 and set(res.summary["status"]) == {"ok"}

@@ -13,7 +13,9 @@ outside mass_scale's domain (real in (0, inf))``). Unknown keys are refused.
     samples = 1024                 # number of perturbed set-ups
     controllers = ["itsmc", "pp_itsmc"]   # or the labels "ITSMC", "PP-ITSMC"
     experiment = "paper.toml"      # gains, path, run, plant models; relative to
-                                   # this file (default: configs/paper.toml)
+                                   # this file (default: configs/paper.toml); an
+                                   # arm experiment ("panda.toml") brings its robot
+                                   # or MJCF, armature, end effector, [reference]
     duration = 20.0                # optional: overrides run.duration, s
     dt = 0.001                     # optional: overrides run.dt (simulation step), s
     transient = 2.0                # optional: overrides run.transient, s
@@ -53,8 +55,14 @@ Distributions (``dist``):
 Per-link (``mass_scale``, ``inertia_scale``, ``com_shift``) and per-joint
 (``damping``, ``armature``, ``frictionloss``) parameters take one draw shared
 by every link/joint unless ``independent = true`` (or the bounds are lists,
-one per link/joint). ``com_shift`` draws (dx, dy, dz) in each link's frame,
-metres, each component independently.
+one per link/joint of the experiment's arm). ``com_shift`` draws (dx, dy, dz)
+in each link's frame, metres, each component independently.
+
+The experiment's arm is resolved as ``python -m prescribed run`` resolves it
+(:func:`prescribed.run.load_arm_config`) and carried as plain data
+(:attr:`SweepConfig.arm_toml`, ``robot``, ``end_effector``, ``armature``,
+the MJCF's text); the plants are built by the same path as ``run``'s
+(:meth:`prescribed.plant.MujocoPlant.build`, see :mod:`prescribed.sweep.plants`).
 
 A parameter not given takes the experiment's value (``mass_scale`` from
 ``model.mass_scale``; the three plant scales from ``[plant]``) or the

@@ -41,7 +41,7 @@ import numpy as np
 from .. import mjcf, robots
 from .._core import Arm, ClosedLoop, Controller, ExperimentConfig, PlantEffects, PpItsmcRobust
 from ..instep import userdata_size
-from ..plant import PlantError, build_plant_model, plant_spec
+from ..plant import MujocoPlant, PlantError, build_plant_model
 from ..resources import display_path
 from .config import SweepConfig
 from .sampling import Sample, draw_sample
@@ -208,7 +208,7 @@ def robust_options(cfg: SweepConfig, s: Sample, loop: ClosedLoop) -> dict[str, A
 
 
 def _plant_kwargs(cfg: SweepConfig, s: Sample) -> dict[str, Any]:
-    """The arguments of :func:`prescribed.plant.plant_spec` for sample ``s``."""
+    """The arguments of :meth:`prescribed.plant.MujocoPlant.build` for sample ``s``."""
     return {"params": plant_params(cfg, s), "path": plant_path(cfg), "timestep": cfg.dt,
             "nuserdata": userdata_size(cfg.n, cfg.max_delay), "end_effector": cfg.end_effector,
             "armature": cfg.armature}
@@ -229,12 +229,13 @@ def _comment(text: str) -> str:
 
 def sample_mjcf(cfg: SweepConfig, i: int) -> str:
     """The exact MJCF of sample ``i``: the spec :func:`build_model` compiles
-    (:func:`prescribed.plant.plant_spec`), preceded by a comment with what
+    (:attr:`prescribed.plant.MujocoPlant.spec`), preceded by a comment with what
     the MJCF cannot hold (the injected effects and the loop). Asset files
     (a robot's meshes) are named as in the arm's file, relative to its
     folder: :func:`compile_mjcf` compiles the text from anywhere."""
     s = draw_sample(cfg, i)
-    spec, _ = plant_spec(**_plant_kwargs(cfg, s))
+    spec = MujocoPlant.build(**_plant_kwargs(cfg, s)).spec
+    assert spec is not None  # build keeps it
     xml = mjcf.to_xml(spec)
     row = s.row(cfg)
     eff = plant_effects(cfg, s).to_toml().strip().replace("\n", "\n       ")
