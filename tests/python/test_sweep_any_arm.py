@@ -125,6 +125,10 @@ def test_the_3dof_sweep_at_the_paper_s_values_is_reproduce(tmp_path):
     cfg = parse_sweep_config(_sweep(CONFIGS_DIR / "paper.toml", samples=1, duration=0.3), "same.toml")
     assert cfg.robot is None and cfg.end_effector is None and cfg.armature is None
     assert cfg.arm_toml == Arm.default().to_toml()
+    setup = plants.Setup(cfg)  # kind "paper": the IkTrajectory that exp.reference(arm) also is
+    t = np.arange(0, 300) * 0.001
+    for a, b in zip(setup.reference.sample(t), setup.exp.reference(setup.arm).sample(t)):
+        np.testing.assert_array_equal(a, b)
     run_sweep(cfg, tmp_path / "sweep", progress=False, figures=False, report=False, threads=1)
     exp = tmp_path / "paper.toml"
     exp.write_text((CONFIGS_DIR / "paper.toml").read_text().replace("duration = 20.0", "duration = 0.3"))

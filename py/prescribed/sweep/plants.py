@@ -289,16 +289,16 @@ class Setup:
         self.cfg = cfg
         self.exp = ExperimentConfig.from_toml_str(cfg.experiment_toml, cfg.n)
         self.arm = Arm.from_toml_str(cfg.arm_toml)
-        # The experiment's reference (any [reference] kind; the paper's path
-        # without one), shared by every simulation of the shard, tabulated on
-        # the time grid (bit-identical to evaluating it at every step).
-        # (On MuJoCo's grid of cfg.steps steps, as `run` tabulates it: a
-        # Cartesian reference's IK is solved one IK step beyond the duration.)
         self.steps = int(round(cfg.duration / cfg.dt)) + 1
-        # kind = "paper" (also without a [reference] table) is exp.reference's
-        # IK itself, as the IkTrajectory that PpItsmc.feasibility takes.
-        base = self.exp.trajectory(self.arm) if self.exp.reference_kind == "paper" else self.exp.reference(self.arm)
-        # (Any: an IkTrajectory or a Reference; ClosedLoop and the batch take both.)
+        # The experiment's reference (any [reference] kind; without one the
+        # paper's path), shared by every simulation of the shard, tabulated on
+        # MuJoCo's grid of cfg.steps steps as `run` tabulates it (bit-identical
+        # to evaluating it at every step; a Cartesian reference's IK is solved
+        # one IK step beyond the duration, not further). kind = "paper" is
+        # taken as the IkTrajectory it is (the same IK; PpItsmc.feasibility
+        # takes only that type), so an IkTrajectory or a Reference: Any.
+        paper = self.exp.reference_kind == "paper"
+        base = self.exp.trajectory(self.arm) if paper else self.exp.reference(self.arm)
         self.reference: Any = base.tabulated(float(cfg.dt), cfg.steps)
         # The disturbance's sines too, when every sample shares one frequency
         # scale (tables are shared by equal ones; one table per sample would
