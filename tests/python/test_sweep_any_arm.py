@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import csv
 import json
+import os
 import pickle
 import subprocess
 import sys
@@ -38,7 +39,7 @@ from prescribed.resources import CONFIGS_DIR
 from prescribed.run import load_arm_config, run
 from prescribed.sweep import plants
 from prescribed.sweep.config import SweepConfigError, load_sweep_config, parse_sweep_config
-from prescribed.sweep.runner import run_sweep
+from prescribed.sweep.runner import load_shard, run_sweep, shard_path
 from prescribed.sweep.sampling import draw_sample
 from prescribed.sweep.summary import read_summary
 
@@ -307,3 +308,18 @@ def test_the_shipped_panda_sweep_parses_runs_a_smoke_sample_and_is_its_committed
     res = run_sweep(load_sweep_config(path, samples=2, duration=0.2, transient=0.1), tmp_path / "out",
                     progress=False, figures=False, report=False, threads=1)
     assert len(res.summary["sample"]) == 2 * 3 and set(res.summary["status"]) == {"ok"}
+
+
+def test_a_robot_sweep_on_dask_workers_equals_the_batch(tmp_path):
+    """Worker processes get the sweep as pickled plain data and find the
+    robot's file (and meshes) on their machine: the same summary bytes."""
+    _need("ur5e")
+    pytest.importorskip("distributed")
+    cfg = parse_sweep_config(_sweep(CONFIGS_DIR / "ur5e.toml", PERTURBED, samples=2, duration=0.2,
+                                    transient=0.1, shard_size=1, worst_cases=0))
+    batch = run_sweep(cfg, tmp_path / "batch", progress=False, figures=False, report=False, threads=1)
+    dask = run_sweep(cfg, tmp_path / "dask", mode="dask", workers=2, progress=False, figures=False, report=False)
+    assert (Path(dask.out) / "summary.csv").read_bytes() == (Path(batch.out) / "summary.csv").read_bytes()
+    assert set(batch.summary["status"]) == {"ok"}
+    pids = {load_shard(shard_path(dask.out, k))["meta"]["pid"] for k in range(2)}
+    assert os.getpid() not in pids  # really ran in the worker processes
