@@ -226,6 +226,9 @@ def test_write_mjcf_on_the_panda_compiles_to_the_sweep_s_model(tmp_path):
 def test_a_sweep_of_a_robot_carries_its_arm_as_plain_data(tmp_path):
     _need("ur5e")
     cfg = parse_sweep_config(_sweep(CONFIGS_DIR / "ur5e.toml"))
+    # A sweep file anywhere names a shipped experiment by its file name.
+    by_name = parse_sweep_config(_sweep("ur5e.toml"), "s.toml", tmp_path)
+    assert Path(by_name.experiment_source) == CONFIGS_DIR / "ur5e.toml" and by_name.arm_toml == cfg.arm_toml
     setup = load_arm_config(CONFIGS_DIR / "ur5e.toml")
     assert (cfg.robot, cfg.end_effector, cfg.armature) == ("ur5e", "right_hand", 0.1)
     assert cfg.arm_toml == setup.arm.to_toml() and cfg.mjcf_text == robots.mjcf("ur5e").read_text()

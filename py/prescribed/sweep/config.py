@@ -13,8 +13,9 @@ outside mass_scale's domain (real in (0, inf))``). Unknown keys are refused.
     samples = 1024                 # number of perturbed set-ups
     controllers = ["itsmc", "pp_itsmc"]   # or the labels "ITSMC", "PP-ITSMC"
     experiment = "paper.toml"      # gains, path, run, plant models; relative to
-                                   # this file (default: configs/paper.toml); an
-                                   # arm experiment ("panda.toml") brings its robot
+                                   # this file, else a shipped one of that name
+                                   # (default: configs/paper.toml); an arm
+                                   # experiment ("panda.toml") brings its robot
                                    # or MJCF, armature, end effector, [reference]
     duration = 20.0                # optional: overrides run.duration, s
     dt = 0.001                     # optional: overrides run.dt (simulation step), s
@@ -417,8 +418,12 @@ def parse_sweep_config(text: str, source: str = "<string>", base_dir: Optional[P
     sw_raw = doc.get("sweep")
     exp_raw = sw_raw.get("experiment") if isinstance(sw_raw, dict) else None
     exp_path = _resolve_file(exp_raw, base) if isinstance(exp_raw, str) and exp_raw else DEFAULT_EXPERIMENT
+    if not exp_path.is_file() and isinstance(exp_raw, str) and (CONFIGS_DIR / Path(exp_raw)).is_file() \
+            and len(Path(exp_raw).parts) == 1:
+        exp_path = CONFIGS_DIR / exp_raw  # a shipped experiment by its file name ("panda.toml")
     if not exp_path.is_file():
-        raise where.error(["sweep", "experiment"], f"experiment file not found: {exp_path}")
+        raise where.error(["sweep", "experiment"], f"experiment file not found: {exp_path} "
+                                                   "(nor a shipped experiment of that name)")
     # The arm as `python -m prescribed run` resolves it: robot/mjcf, armature,
     # end effector, nominal (raises ConfigError with the experiment's line).
     arm_setup = _arm_setup(exp_path, where)
