@@ -34,6 +34,7 @@ from .actuators import MotorReport, is_torque_motor, torque_motors
 __all__ = [
     "PlantError",
     "MujocoPlant",
+    "arm_spec",
     "build_plant_model",
     "check_kinematics",
     "KinematicsReport",
@@ -79,6 +80,27 @@ def _add_end_effector_site(spec: mujoco.MjSpec, end_effector: str) -> None:
     new.group = 5  # not drawn by default
 
 
+def arm_spec(path: Optional[str | Path] = None, armature: Optional[float] = None) -> mujoco.MjSpec:
+    """The arm's MJCF as an MjSpec, with ``armature`` (kg m^2, the experiment's
+    ``[model] armature``: the motors' rotor inertia, which the controller
+    knows) added to every hinge's armature.
+
+    The one starting point of both the controllers' nominal model
+    (:meth:`prescribed.Arm.from_mjcf` of its compiled copy, in
+    :func:`prescribed.run.load_arm_config`) and the plant
+    (:meth:`MujocoPlant.build`), so both see the same armature.
+    """
+    spec = mjcf.load_spec(path)
+    if armature is not None:
+        a = float(armature)
+        if not (np.isfinite(a) and a >= 0.0):
+            raise PlantError(f"armature must be finite and >= 0, got {armature!r}")
+        for j in spec.joints:
+            if j.type == mujoco.mjtJoint.mjJNT_HINGE:
+                j.armature = j.armature + a
+    return spec
+
+
 def _build(
     params: Optional[mjcf.PlantParams],
     path: Optional[str | Path],
@@ -86,8 +108,9 @@ def _build(
     integrator: Optional[str],
     nuserdata: Optional[int],
     end_effector: Optional[str],
-) -> tuple[mujoco.MjModel, Optional[MotorReport]]:
-    spec = mjcf.load_spec(path)
+    armature: Optional[float] = None,
+) -> tuple[mujoco.MjModel, Optional[MotorReport], mujoco.MjSpec]:
+    spec = arm_spec(path, armature)
     if end_effector is not None:
         _add_end_effector_site(spec, end_effector)
     report = None
@@ -118,7 +141,7 @@ def _build(
     if nuserdata is not None:
         spec.nuserdata = int(nuserdata)
     try:
-        return spec.compile(), report
+        return spec.compile(), report, spec
     except Exception as exc:  # MuJoCo raises ValueError with its own message
         raise PlantError(f"{path or mjcf.DEFAULT_MJCF}: {exc}") from exc
 
@@ -130,6 +153,7 @@ def build_plant_model(
     integrator: Optional[str] = None,
     nuserdata: Optional[int] = None,
     end_effector: Optional[str] = None,
+    armature: Optional[float] = None,
 ) -> mujoco.MjModel:
     """Compile the plant: MJCF -> MjSpec -> motors -> parameters applied -> MjModel.
 
@@ -138,9 +162,11 @@ def build_plant_model(
     are not one gear-1 unlimited torque motor per joint are rebuilt as such
     (:func:`prescribed.actuators.torque_motors`; :meth:`MujocoPlant.build`
     keeps the report and the torque limits). ``end_effector`` names a body
-    (or site) that gets a site ``end_effector`` at its origin.
+    (or site) that gets a site ``end_effector`` at its origin. ``armature``
+    is added to every hinge first (:func:`arm_spec`); ``params`` then
+    perturb that arm.
     """
-    return _build(params, path, timestep, integrator, nuserdata, end_effector)[0]
+    return _build(params, path, timestep, integrator, nuserdata, end_effector, armature)[0]
 
 
 def warnings_raised(d: mujoco.MjData) -> list[str]:
@@ -159,6 +185,9 @@ class MujocoPlant:
     model: mujoco.MjModel
     #: What the actuators were rebuilt from (None: they were already motors).
     motors: Optional[MotorReport] = None
+    #: The MjSpec the model was compiled from (by :meth:`build`; what
+    #: ``--write-mjcf`` writes, :func:`prescribed.mjcf.to_xml`).
+    spec: Optional[mujoco.MjSpec] = None
     data: mujoco.MjData = field(init=False)
     site_id: int = field(init=False)
 
@@ -193,6 +222,7 @@ class MujocoPlant:
         end_effector: Optional[str] = None,
         nominal: Optional[Any] = None,
         kinematics: str = "error",
+        armature: Optional[float] = None,
     ) -> "MujocoPlant":
         """Compile through MjSpec (see :func:`build_plant_model`) and wrap.
 
@@ -200,8 +230,8 @@ class MujocoPlant:
         checked against the plant's (:func:`check_kinematics`, policy
         ``kinematics``: "error", "warn" or "ignore").
         """
-        model, report = _build(params, path, timestep, integrator, nuserdata, end_effector)
-        plant = cls(model, report)
+        model, report, spec = _build(params, path, timestep, integrator, nuserdata, end_effector, armature)
+        plant = cls(model, report, spec)
         if nominal is not None:
             check_kinematics(nominal, model, policy=kinematics)
         return plant
