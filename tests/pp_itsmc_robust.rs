@@ -60,7 +60,7 @@ fn every_fix_off_is_the_paper_controller_bit_for_bit() {
 }
 
 /// The flat state of the robust controller (layout of `state_len`).
-fn state(t_prev: f64, blocks: [&[f64]; 19]) -> Vec<f64> {
+fn state(t_prev: f64, blocks: [&[f64]; 25]) -> Vec<f64> {
     let mut s = vec![1.0, t_prev];
     for b in blocks {
         s.extend_from_slice(b);
@@ -103,7 +103,7 @@ fn nominal_closed_loop_gives_s_dot_equal_minus_u_ar_with_offset_and_compensator(
             t - gap,
             [
                 &i_s, &i_r, &phi, &z, &z, &z, &c_prev, &z, &z, &z, &never, &never, &chi0, &chid0,
-                &z, &z, &z, &z, &never,
+                &z, &z, &z, &z, &never, &z, &z, &z, &z, &z, &z,
             ],
         ))
         .unwrap();
@@ -437,4 +437,48 @@ fn under_a_torque_limit_the_envelope_widens_only_while_saturated_and_returns() {
             );
         }
     }
+}
+
+/// With `compensator_delay` d, the surface is built on e - chi of d calls
+/// ago (the measured e is that old): the logged v is (e - chi_{k-d}) / psi.
+#[test]
+fn the_compensator_is_aligned_with_the_measurement_delay() {
+    let reference = reference();
+    let (t, h) = (0.5, 1e-3);
+    let r = reference.eval(t).unwrap();
+    let omega = PpItsmcRobustParams::default().widen_recovery;
+    // chi of calls k-1 (the state's chi), k-2, k-3, k-4 (its history).
+    let chi: [f64; 4] = [1e-3, 2e-3, 3e-3, 4e-3];
+    for d in 0..=3usize {
+        let params = PpItsmcRobustParams {
+            torque_limit: Some(1e9),
+            compensator_delay: d,
+            ..Default::default()
+        };
+        let psi = PerformanceFunction::new(params.psi0[0], params.psi_inf[0], params.mu).unwrap();
+        let mut ctrl = PpItsmcRobust::new(arm(), params).unwrap();
+        let z = [0.0; 3];
+        let never = [-1.0; 3];
+        let one = [1.0; 3];
+        let c = |k: usize| [chi[k]; 3];
+        ctrl.set_state(&state(
+            t - h,
+            [
+                &z, &z, &one, &z, &z, &z, &z, &z, &z, &z, &never, &never, &c(0), &z, &z, &z, &z,
+                &z, &never, &c(1), &c(2), &c(3), &z, &z, &z,
+            ],
+        ))
+        .unwrap();
+        let q: Vec<f64> = (0..3).map(|i| r.q[i] + 2e-3).collect();
+        ctrl.torque(t, &q, &r.qd, &r.q, &r.qd, &r.qdd).unwrap();
+        let chi_now = chi[0] * (-omega * h).exp() * (1.0 + omega * h);
+        let used = if d == 0 { chi_now } else { chi[d - 1] };
+        let v = ctrl.signal_block(2);
+        assert_close(v[0], (2e-3 - used) / psi.eval(t).psi, 1e-12, &format!("v with d = {d}"));
+    }
+    let bad = PpItsmcRobustParams {
+        compensator_delay: 5,
+        ..Default::default()
+    };
+    assert!(PpItsmcRobust::new(arm(), bad).is_err());
 }

@@ -113,7 +113,11 @@ def plant_model(setup: ArmSetup) -> MujocoPlant:
     the actuators rebuilt as unlimited torque motors, mass and inertia
     scaled, the run's time step, userdata for the in-step loop). The
     motors' ``ctrlrange`` is in :attr:`MujocoPlant.torque_limit`; the loop
-    of ``run`` does not apply it (the paper's loop is ideal)."""
+    of ``run`` does not apply it (the paper's loop is ideal). A nominal
+    arm whose kinematics differ from the plant's (a ``[model] nominal``
+    file with other link lengths or end-effector point) is reported here,
+    before the run, as a :class:`RuntimeWarning`
+    (:func:`prescribed.plant.check_kinematics`)."""
     return MujocoPlant.build(
         mjcf.PlantParams(mass_scale=float(setup.cfg_dict["model"]["mass_scale"])),
         setup.mjcf_path,
@@ -121,6 +125,8 @@ def plant_model(setup: ArmSetup) -> MujocoPlant:
         nuserdata=userdata_size(setup.arm.dof),
         end_effector=setup.end_effector,
         armature=setup.armature,
+        nominal=setup.arm,
+        kinematics="warn",
     )
 
 

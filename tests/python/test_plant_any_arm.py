@@ -4,6 +4,8 @@ check."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import mujoco
 import numpy as np
 import pytest
@@ -155,3 +157,26 @@ def test_per_joint_torque_limit_in_the_loop():
         _loop(torque_limit=[40.0, 3.0])
     with pytest.raises(pp.ParameterError, match=r"torque_limit\[1\]"):
         _loop(torque_limit=[40.0, -3.0, 1.0])
+
+
+def test_run_and_sweep_report_a_nominal_with_other_kinematics_before_they_start(tmp_path):
+    """A `[model] nominal` arm with the end effector 5 cm further out than the
+    plant's: `run`'s plant and a sweep's pre-flight check warn at once,
+    naming the distance (not discovered later as a Cartesian error)."""
+    from prescribed import Arm
+    from prescribed.run import load_arm_config, plant_model
+    from prescribed.sweep.config import load_sweep_config
+    from prescribed.sweep.plants import check_experiment
+
+    text = Arm.default().to_toml().replace("end_effector = [0.6, 0.0, 0.0]", "end_effector = [0.65, 0.0, 0.0]", 1)
+    assert "0.65" in text
+    (tmp_path / "arm.toml").write_text(text)
+    paper = (Path(__file__).resolve().parents[2] / "py" / "prescribed" / "configs" / "paper.toml").read_text()
+    assert "[model]" in paper
+    (tmp_path / "exp.toml").write_text(paper.replace("[model]", '[model]\nnominal = "arm.toml"', 1))
+    with pytest.warns(RuntimeWarning, match="kinematics differ"):
+        plant_model(load_arm_config(tmp_path / "exp.toml"))
+    (tmp_path / "s.toml").write_text('[sweep]\nseed = 1\nsamples = 1\ncontrollers = ["pp_itsmc"]\n'
+                                     'experiment = "exp.toml"\nduration = 0.1\n')
+    with pytest.warns(RuntimeWarning, match="kinematics differ"):
+        check_experiment(load_sweep_config(tmp_path / "s.toml"))

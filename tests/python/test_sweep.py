@@ -625,7 +625,8 @@ _SHIPPED = {
 
 def test_every_shipped_sweep_is_smoke_tested():
     shipped = {p.name for p in (ROOT / "py" / "prescribed" / "configs").glob("sweep_*.toml")}
-    assert shipped == set(_SHIPPED), shipped ^ set(_SHIPPED)
+    # sweep_panda needs the robots extra: tests/python/test_sweep_any_arm.py.
+    assert shipped == set(_SHIPPED) | {"sweep_panda.toml"}, shipped ^ set(_SHIPPED)
 
 
 @pytest.mark.parametrize("name", list(_SHIPPED))

@@ -280,11 +280,15 @@ def check_experiment(cfg: SweepConfig, every: float = 0.01) -> None:
     a reference that leaves a limited joint's range or where the arm
     touches itself (:func:`prescribed.run.check_reference`, every ``every``
     seconds, on the nominal plant's kinematics, which no sampled parameter
-    changes). Raises :class:`prescribed.plant.PlantError`."""
+    changes). Raises :class:`prescribed.plant.PlantError`. A nominal arm
+    whose kinematics differ from the plant's is reported as a
+    :class:`RuntimeWarning` (:func:`prescribed.plant.check_kinematics`)."""
+    from ..plant import check_kinematics
     from ..run import check_reference
 
     setup = Setup(cfg)
     model = build_plant_model(path=plant_path(cfg), end_effector=cfg.end_effector, armature=cfg.armature)
+    check_kinematics(setup.arm, model, policy="warn")
     k = max(1, int(round(every / cfg.dt)))
     check_reference(model, setup.reference, np.arange(0, setup.steps, k) * float(cfg.dt))
 

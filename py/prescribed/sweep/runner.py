@@ -332,7 +332,7 @@ class SweepResult:
 def _manifest(cfg: SweepConfig) -> dict[str, Any]:
     return {
         "config_sha256": cfg.sha256,
-        "source": cfg.source,
+        "source": display_path(cfg.source),
         "name": cfg.name,
         "seed": cfg.seed,
         "samples": cfg.samples,

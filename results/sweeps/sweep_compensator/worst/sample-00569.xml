@@ -1,13 +1,13 @@
 <!--
-  prescribed sweep 'ablation of pp_itsmc_robust' (sweep_ablation.toml), sample 1758 of 1792, seed 13
-  sampled parameters: mass_scale = 1.634813288609275, com_shift_1_x = -0.010902856494925044, com_shift_1_y = -0.004114071127307049, com_shift_1_z = -0.021379749388783186, com_shift_2_x = -0.014570083147711733, com_shift_2_y = -0.002217438580235895, com_shift_2_z = -0.00027798516983990686, com_shift_3_x = 0.00592093459812637, com_shift_3_y = -0.016886224523728427, com_shift_3_z = -0.02214811456111088, payload_mass = 4.37938341753718, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 0.6573590823123289, disturbance_scale = 2.8589243471775774, frequency_scale = 1.579595332327459, noise_q = 1e-06, noise_qd = 0.0, delay_steps = 2.0, torque_limit = 200.0, control_period = 1.0, encoder_bits = 0.0, qd_estimator = 0.0, robust_ablation = 1.0
+  prescribed sweep 'saturation compensator: omega and conditional integration' (sweep_compensator.toml), sample 569 of 1152, seed 19
+  sampled parameters: mass_scale = 1.938703175278786, com_shift_1_x = 5.2483612922521756e-05, com_shift_1_y = -0.01328482517275315, com_shift_1_z = 0.008105220038380599, com_shift_2_x = 0.010562197444549263, com_shift_2_y = 0.0031731223167979694, com_shift_2_z = 0.015549592159444584, com_shift_3_x = 0.012662613630794173, com_shift_3_y = -0.00998617212777032, com_shift_3_z = 0.021913738836390403, payload_mass = 0.48231759912846006, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 1.3451928408057992, disturbance_scale = 2.812181997800443, frequency_scale = 1.374160924296923, noise_q = 1e-05, noise_qd = 0.0001, delay_steps = 2.0, torque_limit = 200.0, control_period = 1.0, encoder_bits = 0.0, qd_estimator = 0.0, robust_ablation = 0.0, compensator_omega = 10.0
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
-       friction_scale = 0.6573590823123289
-       disturbance_scale = 2.8589243471775774
-       frequency_scale = 1.579595332327459
+       friction_scale = 1.3451928408057992
+       disturbance_scale = 2.812181997800443
+       frequency_scale = 1.374160924296923
        
        [friction_model]
        coulomb = [0.01, 0.01, 0.01]
@@ -18,15 +18,15 @@
        frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
        state_gain = [3.0, 2.0, 3.0]
        state_exponent = 0.8
-  loop (not in this file): noise_q = 1e-06, noise_qd = 0.0, delay_steps = 2, control_period = 1, seed = 1449330175294208, torque_limit = 200.0
-  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 1758
+  loop (not in this file): noise_q = 1e-05, noise_qd = 0.0001, delay_steps = 2, control_period = 1, seed = 4248695563307934, torque_limit = 200.0
+  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 569
 -->
 <mujoco model="arm3dof">
   <compiler angle="radian" inertiafromgeom="false" autolimits="false" />
   <option timestep="0.001">
     <flag contact="disable" autoreset="disable" />
   </option>
-  <size nuserdata="287" nkey="1" />
+  <size nuserdata="323" nkey="1" />
   <default>
     <joint limited="false" />
     <geom contype="0" conaffinity="0" group="1" density="0" />
@@ -43,16 +43,16 @@
   <worldbody>
     <geom name="base_plate" size="0.14 0.01" pos="0 0 0.01" type="cylinder" material="base_mat" />
     <body name="link1">
-      <inertial pos="-0.010902856494925044 -0.004114071127307049 0.20362025061121683" mass="32.6962657721855" diaginertia="0.6040635101411271 0.6040635101411271 0.1046280504709936" />
+      <inertial pos="5.2483612922521756e-05 -0.01328482517275315 0.2331052200383806" mass="38.77406350557572" diaginertia="0.7163508232655114 0.7163508232655114 0.1240770032178423" />
       <joint name="joint1" />
       <geom name="link1_geom" size="0.08 0.225" pos="0 0 0.225" quat="0 1 0 0" type="cylinder" material="link1_mat" />
       <body name="link2" pos="0 0 0.45">
-        <inertial pos="0.28542991685228825 -0.002217438580235895 -0.00027798516983990686" mass="24.522199329139124" diaginertia="0.030652749161423905 0.7509923544548857 0.7509923544548857" />
+        <inertial pos="0.31056219744454927 0.0031731223167979694 0.015549592159444584" mass="29.08054762918179" diaginertia="0.03635068453647724 0.8905917711436923 0.8905917711436923" />
         <joint name="joint2" axis="0 -1 0" />
         <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
         <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
         <body name="link3" pos="0.6 0 0">
-          <inertial pos="0.3680550062157786 -0.013318442905287478 -0.017468582087572005" mass="20.72751630362993" fullinertia="0.015757788447505774 0.7973960806056105 0.7966866295131028 -0.017152622607547883 -0.02249752453555501 -0.0012918235101717327" />
+          <inertial pos="0.3196375716869862 -0.00974376325570098 0.021381794799557784" mass="19.86934935191632" fullinertia="0.01578254865693934 0.628446591744082 0.6282675302887536 -0.0013503674765909504 0.0029632575762317385 0.00010298555502675436" />
           <joint name="joint3" axis="0 -1 0" />
           <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
           <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />
