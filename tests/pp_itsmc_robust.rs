@@ -464,8 +464,31 @@ fn the_compensator_is_aligned_with_the_measurement_delay() {
         ctrl.set_state(&state(
             t - h,
             [
-                &z, &z, &one, &z, &z, &z, &z, &z, &z, &z, &never, &never, &c(0), &z, &z, &z, &z,
-                &z, &never, &c(1), &c(2), &c(3), &z, &z, &z,
+                &z,
+                &z,
+                &one,
+                &z,
+                &z,
+                &z,
+                &z,
+                &z,
+                &z,
+                &z,
+                &never,
+                &never,
+                &c(0),
+                &z,
+                &z,
+                &z,
+                &z,
+                &z,
+                &never,
+                &c(1),
+                &c(2),
+                &c(3),
+                &z,
+                &z,
+                &z,
             ],
         ))
         .unwrap();
@@ -474,7 +497,12 @@ fn the_compensator_is_aligned_with_the_measurement_delay() {
         let chi_now = chi[0] * (-omega * h).exp() * (1.0 + omega * h);
         let used = if d == 0 { chi_now } else { chi[d - 1] };
         let v = ctrl.signal_block(2);
-        assert_close(v[0], (2e-3 - used) / psi.eval(t).psi, 1e-12, &format!("v with d = {d}"));
+        assert_close(
+            v[0],
+            (2e-3 - used) / psi.eval(t).psi,
+            1e-12,
+            &format!("v with d = {d}"),
+        );
     }
     let bad = PpItsmcRobustParams {
         compensator_delay: 5,

@@ -8,8 +8,8 @@ mod common;
 
 use common::{assert_close, diff, Sampler};
 use prescribed::control::saturation_compensator::{
-    decay_envelope, envelope_after, envelope_peak_time, homogeneous_acceleration,
-    return_time_bound, Discretised,
+    decay_envelope, envelope_after, envelope_after_exp, envelope_peak_time,
+    homogeneous_acceleration, return_time_bound, Discretised,
 };
 
 /// RK4 of chi'' = -2 omega chi' - omega^2 chi + da over h in `steps` steps.
@@ -84,6 +84,16 @@ fn envelope_peaks_where_its_derivative_vanishes() {
             assert!(dg.abs() <= 1e-6 * g(tp) * omega, "g'(tau*) = {dg}");
         } else {
             assert!(diff(g, 1e-6, 1e-7) <= 1e-9, "g falls from 0 on");
+        }
+        // With e^{-omega x} given: the same number.
+        for &x in &[0.0, 0.5 * tp, tp, tp + 0.01, 1.0] {
+            let e = (-omega * x).exp();
+            assert_close(
+                envelope_after_exp(omega, chi, chid, x, e),
+                envelope_after(omega, chi, chid, x),
+                1e-14,
+                "envelope_after_exp",
+            );
         }
         // envelope_after never increases.
         let mut last = f64::INFINITY;

@@ -264,6 +264,8 @@ pub struct PpItsmcRobust {
     /// M^(q) and the lost torque / acceleration while a torque saturates.
     mass: nalgebra::DMatrix<f64>,
     lost: nalgebra::DVector<f64>,
+    /// The compensator's discretisation for the latest period (fix 5).
+    disc_cache: Option<(f64, Discretised)>,
 }
 
 impl PpItsmcRobust {
@@ -314,6 +316,7 @@ impl PpItsmcRobust {
             ws: Workspace::new(n),
             mass: nalgebra::DMatrix::zeros(n, n),
             lost: nalgebra::DVector::zeros(n),
+            disc_cache: None,
             params,
         })
     }
@@ -405,7 +408,17 @@ impl Controller for PpItsmcRobust {
         // Fix 5: the compensator runs when it has a clamp to compensate.
         let omega = p.widen_recovery;
         let compensate = omega > 0.0 && p.torque_limit.is_some();
-        let disc = compensate.then(|| Discretised::new(omega, dt));
+        // The discretisation depends on dt only: computed again when it changes.
+        let disc = if !compensate {
+            None
+        } else if let Some((h, d)) = self.disc_cache.filter(|(h, _)| *h == dt) {
+            debug_assert_eq!(h, dt);
+            Some(d)
+        } else {
+            let d = Discretised::new(omega, dt);
+            self.disc_cache = Some((dt, d));
+            Some(d)
+        };
         let kappa = p.surface_offset_decay;
         let offset_decay = if kappa > 0.0 {
             (-kappa * dt).exp()
@@ -425,6 +438,13 @@ impl Controller for PpItsmcRobust {
                 .joints
                 .first()
                 .is_some_and(|j| j.t_saturated == self.t_prev);
+        // Every joint shares the anchor time: e^{-omega (t - t_a)} once.
+        let t_a = self.joints.first().map_or(-1.0, |j| j.t_a);
+        let exp_a = if compensate && !after_clamp && t_a >= 0.0 {
+            (-omega * (t - t_a)).exp()
+        } else {
+            1.0
+        };
         for i in 0..n {
             let prev = &self.joints[i];
             let p0 = self.psi[i].eval_decay(decay);
@@ -452,7 +472,13 @@ impl Controller for PpItsmcRobust {
                     bound,
                 )
             } else if prev.t_a >= 0.0 {
-                let g = compensator::envelope_after(omega, prev.chi_a, prev.chid_a, t - prev.t_a);
+                let g = compensator::envelope_after_exp(
+                    omega,
+                    prev.chi_a,
+                    prev.chid_a,
+                    t - prev.t_a,
+                    exp_a,
+                );
                 (
                     g.min(prev.widen * p.psi_inf[i]),
                     (prev.chi_a, prev.chid_a, prev.t_a),

@@ -178,10 +178,7 @@ impl PpItsmcRobustParams {
             return Err(Error::invalid(
                 "compensator_delay",
                 self.compensator_delay,
-                &format!(
-                    "must be <= {}",
-                    super::saturation_compensator::MAX_DELAY
-                ),
+                &format!("must be <= {}", super::saturation_compensator::MAX_DELAY),
             ));
         }
         for (name, x) in [

@@ -101,6 +101,20 @@ pub fn envelope_after(omega: f64, chi: f64, chid: f64, x: f64) -> f64 {
     )
 }
 
+/// [`envelope_after`] with `e^{-omega x}` given (computed once for every
+/// joint that shares the anchor time): the same number, one `exp` fewer
+/// unless `x` is still before the peak `tau*`.
+#[inline]
+pub fn envelope_after_exp(omega: f64, chi: f64, chid: f64, x: f64, exp_neg_omega_x: f64) -> f64 {
+    let peak = envelope_peak_time(omega, chi, chid);
+    if x >= peak {
+        let a = chi.abs();
+        (a + (chid.abs() + omega * a) * x) * exp_neg_omega_x
+    } else {
+        decay_envelope(omega, chi, chid, peak)
+    }
+}
+
 /// The smallest `T >= 0` after which [`decay_envelope`] stays at or below
 /// `tol > 0`: an upper bound of the time the unforced compensator started at
 /// `(chi, chi')` needs until `|chi| <= tol` for good. `g` rises to its peak at
