@@ -461,37 +461,20 @@ fn the_compensator_is_aligned_with_the_measurement_delay() {
         let never = [-1.0; 3];
         let one = [1.0; 3];
         let c = |k: usize| [chi[k]; 3];
-        ctrl.set_state(&state(
-            t - h,
-            [
-                &z,
-                &z,
-                &one,
-                &z,
-                &z,
-                &z,
-                &z,
-                &z,
-                &z,
-                &z,
-                &never,
-                &never,
-                &c(0),
-                &z,
-                &z,
-                &z,
-                &z,
-                &z,
-                &never,
-                &c(1),
-                &c(2),
-                &c(3),
-                &z,
-                &z,
-                &z,
-            ],
-        ))
-        .unwrap();
+        // Blocks (docs/pp_itsmc_robust.md, "State layout"): 2 phi, 10
+        // t_saturated, 11 t_widened, 12 chi (call k-1), 18 t_a, 19.. chi_hist.
+        let (c1, c2, c3) = (c(1), c(2), c(3));
+        let c0 = c(0);
+        let mut blocks: [&[f64]; 25] = [&z; 25];
+        blocks[2] = &one;
+        for b in [10, 11, 18] {
+            blocks[b] = &never;
+        }
+        blocks[12] = &c0;
+        blocks[19] = &c1;
+        blocks[20] = &c2;
+        blocks[21] = &c3;
+        ctrl.set_state(&state(t - h, blocks)).unwrap();
         let q: Vec<f64> = (0..3).map(|i| r.q[i] + 2e-3).collect();
         ctrl.torque(t, &q, &r.qd, &r.q, &r.qd, &r.qdd).unwrap();
         let chi_now = chi[0] * (-omega * h).exp() * (1.0 + omega * h);
