@@ -619,6 +619,7 @@ _SHIPPED = {
     "sweep_sensing.toml": (360, {"ITSMC", "PP-ITSMC", "PP-ITSMC-ROBUST"}),
     "sweep_ablation.toml": (1792, {"PP-ITSMC-ROBUST"}),
     "sweep_encoder.toml": (400, {"ITSMC", "PP-ITSMC", "PP-ITSMC-ROBUST"}),
+    "sweep_encoder_harsh.toml": (480, {"ITSMC", "PP-ITSMC", "PP-ITSMC-ROBUST"}),
     "sweep_compensator.toml": (1152, {"PP-ITSMC-ROBUST"}),
 }
 

@@ -114,3 +114,18 @@ def test_per_omega_table_covers_every_setting(swept):
         cells = _row(md, "Per compensator omega", str(w))
         sel = (d["controller"] == "PP-ITSMC-ROBUST") & np.isfinite(d["torque_limit"]) & (d["compensator_omega"] == w)
         assert int(cells[2]) == sel.sum()
+
+
+def test_per_imperfection_rows_give_kept_rms_chattering_and_peak(swept):
+    _, out, d = swept
+    md = (out / "comparison.md").read_text()
+    part = md.split("## Per `torque_limit`", 1)[1].split("\n## ", 1)[0]
+    rows = [[c.strip() for c in line.strip("|").split("|")] for line in part.splitlines() if line.startswith("| ")]
+    found = {(r[0], r[1]): r for r in rows[1:]}
+    for label in ("PP-ITSMC", "PP-ITSMC-ROBUST"):
+        for value, lim in (("none", np.inf), ("150", 150.0)):
+            r = found[(value, label)]
+            sel = (d["controller"] == label) & (d["torque_limit"] == lim)
+            assert int(r[2].split("/")[0]) == int(d["envelope_held"][sel].sum())
+            peak = d["peak_torque_max"][sel]
+            assert float(r[5]) == pytest.approx(float(np.median(peak[np.isfinite(peak)])), rel=1e-2)

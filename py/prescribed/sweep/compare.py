@@ -1,14 +1,16 @@
 """The robust controller's comparison tables of a finished sweep
-(``python -m prescribed.sweep.compare FOLDER`` writes ``FOLDER/comparison.md``).
+(``python -m prescribed.sweep.compare FOLDER [CONFIG]`` writes ``FOLDER/comparison.md``).
 
-Computed from ``summary.csv`` alone: per controller, the runs that kept
-psi(t) (ended ``ok`` with max|e|/psi < 1 on the true state at every step)
-with 95 % Wilson intervals, how the others ended (for ``pp_itsmc_robust``:
-widened under saturation and back at psi(t) by the end, not back, or an
-exit of the widened envelope), the RMS error after the transient, the
-chattering and the peak torque; the same per value of each loop
-imperfection (marginal over everything else), without a torque limit, and
-per ablation code (``robust_ablation``: the fix switched off alone).
+Computed from ``summary.csv`` (and, with the sweep's CONFIG, the true
+plants' inverse dynamics for the feasibility table): per controller, the
+runs that kept psi(t) (ended ``ok`` with max|e|/psi < 1 on the true state
+at every step) with 95 % Wilson intervals, how the others ended (for
+``pp_itsmc_robust``: widened under saturation and back at psi(t) by the
+end, within its stated return time or not, outside psi otherwise, or an
+exit), the RMS error after the transient, the chattering and the peak
+torque; the same per value of each loop imperfection (marginal over
+everything else), without a torque limit, per compensator omega and per
+ablation code (``robust_ablation``: one fix changed alone).
 A run that ended early never counts as having kept psi(t).
 """
 
@@ -204,14 +206,16 @@ def comparison_markdown(folder: Path, cfg: SweepConfig | None = None) -> str:
         if vals.size < 2:
             continue
         lines += ["", f"## Per `{p}` (marginal over everything else)", "",
-                  "| value | " + " | ".join(CONTROLLER_LABELS[c] + " kept psi" for c in ctrls) + " |",
-                  "|---|" + "---|" * len(ctrls)]
+                  "| value | controller | kept psi | RMS e ss worst joint, median (rad) | "
+                  "chattering ss, median (N m/s) | peak torque, median (N m) |",
+                  "|---|---|---|---:|---:|---:|"]
         for v in vals:
-            row = [_value(p, float(v))]
             for c in ctrls:
                 sel = (d["controller"] == c) & (d[p] == v)
-                row.append(_frac(int(d["envelope_held"][sel].astype(bool).sum()), int(sel.sum())))
-            lines.append("| " + " | ".join(row) + " |")
+                lines.append(f"| {_value(p, float(v))} | {CONTROLLER_LABELS[c]} | "
+                             f"{_frac(int(d['envelope_held'][sel].astype(bool).sum()), int(sel.sum()))} | "
+                             f"{_med(d['rmse_ss_worst'][sel])} | {_med(d['chattering_ss_total'][sel])} | "
+                             f"{_med(d['peak_torque_max'][sel])} |")
     if cfg is not None:
         lines += _feasibility_lines(d, cfg)
     if "compensator_omega" in d and np.unique(d["compensator_omega"]).size > 1:

@@ -1,0 +1,72 @@
+<!--
+  prescribed sweep "17-bit encoder and q' estimated, with sweep_harsh's noise and delay" (sweep_encoder_harsh.toml), sample 57 of 480, seed 21
+  sampled parameters: mass_scale = 0.9387712039199676, com_shift_1_x = 0.0014473500642119678, com_shift_1_y = 0.010711923256099345, com_shift_1_z = -0.009156919695640288, com_shift_2_x = 0.021408281943330058, com_shift_2_y = -0.007072047621861346, com_shift_2_z = -0.0028171965647662708, com_shift_3_x = 0.00023505792010454913, com_shift_3_y = -0.014059995041243317, com_shift_3_z = -0.002719153605139085, payload_mass = 0.18869499499036435, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 1.284405559112745, disturbance_scale = 0.4197219779420167, frequency_scale = 0.5294803965414966, noise_q = 1e-05, noise_qd = 0.0, delay_steps = 0.0, torque_limit = inf, control_period = 1.0, encoder_bits = 17.0, qd_estimator = 1.0, robust_ablation = 0.0
+  friction model: paper
+  injected effects (qfrc_applied, not in this file):
+         friction = true
+       disturbance = true
+       friction_scale = 1.284405559112745
+       disturbance_scale = 0.4197219779420167
+       frequency_scale = 0.5294803965414966
+       
+       [friction_model]
+       coulomb = [0.01, 0.01, 0.01]
+       viscous = [2.0, 2.0, 2.0]
+       
+       [disturbance_model]
+       amplitudes = [[6.0, 2.0, 4.0], [5.0, 2.0, 1.0], [7.0, 2.0, 3.0]]
+       frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
+       state_gain = [3.0, 2.0, 3.0]
+       state_exponent = 0.8
+  loop (not in this file): noise_q = 1e-05, noise_qd = 0.0, delay_steps = 0, control_period = 1, seed = 4091539811048349, encoder_counts = 131072, qd_estimator = 'difference'
+  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 57
+-->
+<mujoco model="arm3dof">
+  <compiler angle="radian" inertiafromgeom="false" autolimits="false" />
+  <option timestep="0.001">
+    <flag contact="disable" autoreset="disable" />
+  </option>
+  <size nuserdata="323" nkey="1" />
+  <default>
+    <joint limited="false" />
+    <geom contype="0" conaffinity="0" group="1" density="0" />
+    <general ctrllimited="false" />
+  </default>
+  <asset>
+    <material name="base_mat" rgba="0.25 0.25 0.28 1" />
+    <material name="link1_mat" rgba="0.8 0.45 0.15 1" />
+    <material name="link2_mat" rgba="0.2 0.45 0.8 1" />
+    <material name="link3_mat" rgba="0.25 0.7 0.35 1" />
+    <material name="joint_mat" rgba="0.15 0.15 0.15 1" />
+    <material name="ee_mat" rgba="0.9 0.1 0.1 1" />
+  </asset>
+  <worldbody>
+    <geom name="base_plate" size="0.14 0.01" pos="0 0 0.01" type="cylinder" material="base_mat" />
+    <body name="link1">
+      <inertial pos="0.0014473500642119678 0.010711923256099345 0.21584308030435972" mass="18.775424078399354" diaginertia="0.346875959848428 0.346875959848428 0.06008135705087793" />
+      <joint name="joint1" />
+      <geom name="link1_geom" size="0.08 0.225" pos="0 0 0.225" quat="0 1 0 0" type="cylinder" material="link1_mat" />
+      <body name="link2" pos="0 0 0.45">
+        <inertial pos="0.32140828194333004 -0.007072047621861346 -0.0028171965647662708" mass="14.081568058799514" diaginertia="0.01760196007349939 0.43124802180073507 0.43124802180073507" />
+        <joint name="joint2" axis="0 -1 0" />
+        <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
+        <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
+        <body name="link3" pos="0.6 0 0">
+          <inertial pos="0.3061416723781268 -0.013782954739551887 -0.0026655749848832943" mass="9.57640703419004" fullinertia="0.00754810419066577 0.30200965850426054 0.30204485770022527 -0.0007796210399972631 -0.00015077596793827735 -7.071905563212351e-06" />
+          <joint name="joint3" axis="0 -1 0" />
+          <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
+          <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />
+          <site name="end_effector" size="0.025" pos="0.6 0 0" material="ee_mat" />
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <actuator>
+    <general name="motor1" joint="joint1" />
+    <general name="motor2" joint="joint2" />
+    <general name="motor3" joint="joint3" />
+  </actuator>
+  <keyframe>
+    <key name="home" qpos="0.23 0.6 -1.2" />
+  </keyframe>
+</mujoco>

@@ -1,0 +1,72 @@
+<!--
+  prescribed sweep "17-bit encoder and q' estimated, with sweep_harsh's noise and delay" (sweep_encoder_harsh.toml), sample 406 of 480, seed 21
+  sampled parameters: mass_scale = 1.1798160368162114, com_shift_1_x = 0.012439166845658687, com_shift_1_y = 0.00652518027950748, com_shift_1_z = -0.004396189133701233, com_shift_2_x = -0.02611893091116885, com_shift_2_y = 0.003238118261983239, com_shift_2_z = 0.0020748972847175443, com_shift_3_x = -0.01196813615716239, com_shift_3_y = -0.01310384713363484, com_shift_3_z = 0.0012952859566752115, payload_mass = 0.5589433918752112, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 1.3382096051557717, disturbance_scale = 2.8153979004684446, frequency_scale = 0.9167419096852684, noise_q = 1e-05, noise_qd = 0.0, delay_steps = 1.0, torque_limit = inf, control_period = 1.0, encoder_bits = 17.0, qd_estimator = 1.0, robust_ablation = 0.0
+  friction model: paper
+  injected effects (qfrc_applied, not in this file):
+         friction = true
+       disturbance = true
+       friction_scale = 1.3382096051557717
+       disturbance_scale = 2.8153979004684446
+       frequency_scale = 0.9167419096852684
+       
+       [friction_model]
+       coulomb = [0.01, 0.01, 0.01]
+       viscous = [2.0, 2.0, 2.0]
+       
+       [disturbance_model]
+       amplitudes = [[6.0, 2.0, 4.0], [5.0, 2.0, 1.0], [7.0, 2.0, 3.0]]
+       frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
+       state_gain = [3.0, 2.0, 3.0]
+       state_exponent = 0.8
+  loop (not in this file): noise_q = 1e-05, noise_qd = 0.0, delay_steps = 1, control_period = 1, seed = 4121224111988381, encoder_counts = 131072, qd_estimator = 'difference'
+  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 406
+-->
+<mujoco model="arm3dof">
+  <compiler angle="radian" inertiafromgeom="false" autolimits="false" />
+  <option timestep="0.001">
+    <flag contact="disable" autoreset="disable" />
+  </option>
+  <size nuserdata="323" nkey="1" />
+  <default>
+    <joint limited="false" />
+    <geom contype="0" conaffinity="0" group="1" density="0" />
+    <general ctrllimited="false" />
+  </default>
+  <asset>
+    <material name="base_mat" rgba="0.25 0.25 0.28 1" />
+    <material name="link1_mat" rgba="0.8 0.45 0.15 1" />
+    <material name="link2_mat" rgba="0.2 0.45 0.8 1" />
+    <material name="link3_mat" rgba="0.25 0.7 0.35 1" />
+    <material name="joint_mat" rgba="0.15 0.15 0.15 1" />
+    <material name="ee_mat" rgba="0.9 0.1 0.1 1" />
+  </asset>
+  <worldbody>
+    <geom name="base_plate" size="0.14 0.01" pos="0 0 0.01" type="cylinder" material="base_mat" />
+    <body name="link1">
+      <inertial pos="0.012439166845658687 0.00652518027950748 0.22060381086629877" mass="23.596320736324227" diaginertia="0.4359420256035901 0.4359420256035901 0.07550822635623754" />
+      <joint name="joint1" />
+      <geom name="link1_geom" size="0.08 0.225" pos="0 0 0.225" quat="0 1 0 0" type="cylinder" material="link1_mat" />
+      <body name="link2" pos="0 0 0.45">
+        <inertial pos="0.27388106908883114 0.003238118261983239 0.0020748972847175443" mass="17.69724055224317" diaginertia="0.022121550690303964 0.5419779919124471 0.5419779919124471" />
+        <joint name="joint2" axis="0 -1 0" />
+        <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
+        <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
+        <body name="link3" pos="0.6 0 0">
+          <inertial pos="0.3021429801340668 -0.012511126630050915 0.0012366968616792022" mass="12.357103760037324" fullinertia="0.009531059006995466 0.41060305214055987 0.41069379213692925 -0.0021815967808705102 0.0002156459583641054 9.057949661775238e-06" />
+          <joint name="joint3" axis="0 -1 0" />
+          <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
+          <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />
+          <site name="end_effector" size="0.025" pos="0.6 0 0" material="ee_mat" />
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <actuator>
+    <general name="motor1" joint="joint1" />
+    <general name="motor2" joint="joint2" />
+    <general name="motor3" joint="joint3" />
+  </actuator>
+  <keyframe>
+    <key name="home" qpos="0.23 0.6 -1.2" />
+  </keyframe>
+</mujoco>
