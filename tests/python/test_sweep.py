@@ -621,6 +621,7 @@ _SHIPPED = {
     "sweep_encoder.toml": (400, {"ITSMC", "PP-ITSMC", "PP-ITSMC-ROBUST"}),
     "sweep_encoder_harsh.toml": (480, {"ITSMC", "PP-ITSMC", "PP-ITSMC-ROBUST"}),
     "sweep_compensator.toml": (1152, {"PP-ITSMC-ROBUST"}),
+    "sweep_phi_cap.toml": (720, {"PP-ITSMC-ROBUST"}),
 }
 
 

@@ -129,3 +129,19 @@ def test_per_imperfection_rows_give_kept_rms_chattering_and_peak(swept):
             assert int(r[2].split("/")[0]) == int(d["envelope_held"][sel].sum())
             peak = d["peak_torque_max"][sel]
             assert float(r[5]) == pytest.approx(float(np.median(peak[np.isfinite(peak)])), rel=1e-2)
+
+
+def test_controller_parameters_of_a_sample_reach_the_robust_controller(swept):
+    """`compensator_omega` (and `phi_cap`, the same path) set the controller's
+    keywords; the loop's delay becomes the compensator's."""
+    import prescribed as pp
+
+    cfg, _, _ = swept
+    setup = plants.Setup(cfg)
+    for i in range(4):
+        s = draw_sample(cfg, i)
+        probe = pp.ClosedLoop(setup.pp, setup.reference, plants.plant_effects(cfg, s), **plants.loop_options(cfg, s))
+        kw = plants.robust_options(cfg, s, probe)
+        assert kw["widen_recovery"] == s.scalar("compensator_omega")
+        assert kw["compensator_delay"] == int(s.scalar("delay_steps"))
+        assert "phi_cap" not in kw  # not named: the controller's default

@@ -37,7 +37,7 @@ __all__ = ["comparison_markdown", "write_comparison", "LOOP_PARAMETERS"]
 
 #: The loop imperfections tabulated one at a time (when the sweep varies them).
 LOOP_PARAMETERS = ("noise_q", "noise_qd", "delay_steps", "torque_limit", "control_period",
-                   "encoder_bits", "qd_estimator", "robust_ablation", "compensator_omega")
+                   "encoder_bits", "qd_estimator", "robust_ablation", "compensator_omega", "phi_cap")
 
 
 def _frac(k: int, n: int) -> str:

@@ -158,6 +158,10 @@ PARAMETERS: dict[str, ParamInfo] = {
            "pp_itsmc_robust only: the saturation compensator's natural frequency omega "
            "(widen_recovery; 0: off); not named: the controller's default",
            default=None, map_rank=13),
+        _p("phi_cap", 20, "scalar", False, 0.0, False, 1.0, True, "",
+           "pp_itsmc_robust only: phi is kept below this fraction of the sampled-data limit phi* "
+           "(fix 1b; 0: no cap); not named: the controller's default",
+           default=None, map_rank=14),
     )
 }
 

@@ -210,6 +210,8 @@ def robust_options(cfg: SweepConfig, s: Sample, loop: ClosedLoop) -> dict[str, A
         kw["torque_limit"] = lim
     if "compensator_omega" in s.values:
         kw["widen_recovery"] = s.scalar("compensator_omega")
+    if "phi_cap" in s.values:
+        kw["phi_cap"] = s.scalar("phi_cap")
     kw.update(ABLATIONS[int(s.scalar("robust_ablation"))])
     return kw
 
