@@ -114,6 +114,22 @@ fn controllers(c: &mut Criterion) {
             .unwrap(),
         ),
     );
+    // Fix 6 on: the measurement advanced over a 2-period delay.
+    bench_controller(
+        c,
+        "pp_itsmc_robust_predicted_step",
+        Box::new(
+            prescribed::control::PpItsmcRobust::new(
+                arm.clone(),
+                prescribed::control::PpItsmcRobustParams {
+                    torque_limit: Some(200.0),
+                    delay_prediction: 2,
+                    ..Default::default()
+                },
+            )
+            .unwrap(),
+        ),
+    );
     bench_controller(
         c,
         "itsmc_step",

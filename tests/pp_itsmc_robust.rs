@@ -60,7 +60,7 @@ fn every_fix_off_is_the_paper_controller_bit_for_bit() {
 }
 
 /// The flat state of the robust controller (layout of `state_len`).
-fn state(t_prev: f64, blocks: [&[f64]; 25]) -> Vec<f64> {
+fn state(t_prev: f64, blocks: [&[f64]; 30]) -> Vec<f64> {
     let mut s = vec![1.0, t_prev];
     for b in blocks {
         s.extend_from_slice(b);
@@ -103,7 +103,7 @@ fn nominal_closed_loop_gives_s_dot_equal_minus_u_ar_with_offset_and_compensator(
             t - gap,
             [
                 &i_s, &i_r, &phi, &z, &z, &z, &c_prev, &z, &z, &z, &never, &never, &chi0, &chid0,
-                &z, &z, &z, &z, &never, &z, &z, &z, &z, &z, &z,
+                &z, &z, &z, &z, &never, &z, &z, &z, &z, &z, &z, &z, &z, &z, &z, &z,
             ],
         ))
         .unwrap();
@@ -462,18 +462,18 @@ fn the_compensator_is_aligned_with_the_measurement_delay() {
         let one = [1.0; 3];
         let c = |k: usize| [chi[k]; 3];
         // Blocks (docs/pp_itsmc_robust.md, "State layout"): 2 phi, 10
-        // t_saturated, 11 t_widened, 12 chi (call k-1), 18 t_a, 19.. chi_hist.
+        // t_saturated, 11 t_widened, 12 chi (call k-1), 18 t_a, 20.. chi_hist.
         let (c1, c2, c3) = (c(1), c(2), c(3));
         let c0 = c(0);
-        let mut blocks: [&[f64]; 25] = [&z; 25];
+        let mut blocks: [&[f64]; 30] = [&z; 30];
         blocks[2] = &one;
         for b in [10, 11, 18] {
             blocks[b] = &never;
         }
         blocks[12] = &c0;
-        blocks[19] = &c1;
-        blocks[20] = &c2;
-        blocks[21] = &c3;
+        blocks[20] = &c1;
+        blocks[21] = &c2;
+        blocks[22] = &c3;
         ctrl.set_state(&state(t - h, blocks)).unwrap();
         let q: Vec<f64> = (0..3).map(|i| r.q[i] + 2e-3).collect();
         ctrl.torque(t, &q, &r.qd, &r.q, &r.qd, &r.qdd).unwrap();
@@ -489,6 +489,109 @@ fn the_compensator_is_aligned_with_the_measurement_delay() {
     }
     let bad = PpItsmcRobustParams {
         compensator_delay: 5,
+        ..Default::default()
+    };
+    assert!(PpItsmcRobust::new(arm(), bad).is_err());
+}
+
+/// The nominal arm stepped as MuJoCo steps it (semi-implicit Euler):
+/// `qd += h M^-1 (tau - b(q, qd)); q += h qd`.
+fn euler_step(chain: &SerialChain, q: &mut [f64], qd: &mut [f64], tau: &[f64], h: f64) {
+    let m = chain.mass_matrix(q);
+    let b = chain.bias(q, qd);
+    let rhs = nalgebra::DVector::from_iterator(q.len(), (0..q.len()).map(|i| tau[i] - b[i]));
+    let qdd = m.cholesky().unwrap().solve(&rhs);
+    for i in 0..q.len() {
+        qd[i] += h * qdd[i];
+        q[i] += h * qd[i];
+    }
+}
+
+/// Fix 6 on the nominal arm (semi-implicit Euler, the model exact, no
+/// low-pass): fed measurements d periods old, with `delay_prediction` d it
+/// gives the torques of the same controller fed the current state, to
+/// rounding (1e-10 relative), for d = 1..4 over the first 0.1 s of the
+/// paper's case under a torque limit (the t = 0 kick clamps, so the clamped
+/// calls' acceleration is predicted too). Beyond ~0.14 s the two runs part
+/// however exact the prediction: near s = 0, [s]^(1/2) and sgn(s) amplify a
+/// rounding difference by ~1.4 a step (measured: 1e-13 at 0.1 s, 2e-6 at
+/// 0.146 s). One period too few predicted is 1e-3 off or worse. The arm is
+/// at rest at q(0) before t = 0, as the delay line holds it.
+#[test]
+fn the_delay_predictor_sees_the_current_state_on_the_nominal_arm() {
+    let chain = arm();
+    let reference = reference();
+    let (h, steps) = (1e-3, 100);
+    let r0 = reference.eval(0.0).unwrap();
+    let q0: Vec<f64> = (0..3).map(|i| r0.q[i] + OFFSET[i]).collect();
+    let base = PpItsmcRobustParams {
+        torque_limit: Some(150.0),
+        prediction_bandwidth: 0.0,
+        ..Default::default()
+    };
+    // The largest relative torque difference of a run with a measurement d
+    // periods old and `predicted` periods predicted.
+    let worst = |d: usize, predicted: usize| -> (f64, usize) {
+        let mut now = PpItsmcRobust::new(chain.clone(), base.clone()).unwrap();
+        let mut late = PpItsmcRobust::new(
+            chain.clone(),
+            PpItsmcRobustParams {
+                delay_prediction: predicted,
+                ..base.clone()
+            },
+        )
+        .unwrap();
+        let (mut q, mut qd) = (q0.clone(), vec![0.0; 3]);
+        let mut past: Vec<(Vec<f64>, Vec<f64>)> = vec![(q0.clone(), vec![0.0; 3]); d];
+        let (mut worst, mut clamped) = (0.0f64, 0);
+        for k in 0..steps {
+            let t = k as f64 * h;
+            let r = reference.eval(t).unwrap();
+            past.push((q.clone(), qd.clone()));
+            let (qm, qdm) = past.remove(0);
+            let a = now.torque(t, &q, &qd, &r.q, &r.qd, &r.qdd).unwrap();
+            let b = late.torque(t, &qm, &qdm, &r.q, &r.qd, &r.qdd).unwrap();
+            for i in 0..3 {
+                worst = worst.max((a[i] - b[i]).abs() / (1.0 + a[i].abs()));
+            }
+            clamped += usize::from(a.iter().any(|x| x.abs() > 150.0));
+            let sat: Vec<f64> = a.iter().map(|x| x.clamp(-150.0, 150.0)).collect();
+            euler_step(&chain, &mut q, &mut qd, &sat, h);
+        }
+        (worst, clamped)
+    };
+    for d in 1..=4usize {
+        let (w, clamped) = worst(d, d);
+        assert!(clamped > 0, "the case was meant to clamp");
+        assert!(w <= 1e-10, "d = {d}: torques differ by {w:e} (relative)");
+        let (w, _) = worst(d, d - 1);
+        assert!(
+            w > 1e-3,
+            "d = {d}, one period too few predicted: only {w:e} off"
+        );
+    }
+}
+
+/// Fix 6's low-pass: a constant acceleration the plant does not follow (a
+/// bias) is not predicted once the low-pass has settled, and the predictor is
+/// refused beyond its history.
+#[test]
+fn the_delay_predictor_leaves_a_constant_bias_out() {
+    use prescribed::control::delay_predictor::predict;
+    // The closed form: from rest, a held for d periods moves q by h^2 a d(d+1)/2.
+    let (h, a) = (1e-3, 7.0);
+    for d in 0..=4usize {
+        let (q, qd) = predict(0.1, 0.0, &vec![a; d], h);
+        assert_close(qd, h * a * d as f64, 1e-15, "qd");
+        assert_close(q, 0.1 + h * h * a * (d * (d + 1)) as f64 / 2.0, 1e-15, "q");
+    }
+    let bad = PpItsmcRobustParams {
+        delay_prediction: 5,
+        ..Default::default()
+    };
+    assert!(PpItsmcRobust::new(arm(), bad).is_err());
+    let bad = PpItsmcRobustParams {
+        prediction_bandwidth: -1.0,
         ..Default::default()
     };
     assert!(PpItsmcRobust::new(arm(), bad).is_err());

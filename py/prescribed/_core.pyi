@@ -280,6 +280,12 @@ class PpItsmc(Controller):
         """The phi at which the sampled super-twisting loop (period dt, delay
         in control periods) loses stability: phi_critical, x_critical,
         phi_critical_no_delay, dt, delay, message."""
+    def surface_loop(self, dt: float, plant_gain: float, delay: int = 0) -> dict[str, Any]:
+        """The linear sampled surface loop on a plant of gain plant_gain (model
+        inertia / plant inertia) with a delay of `delay` control periods
+        (predicted if the controller predicts it): stable_phi (intervals),
+        phi_range, holds, spectral_radius_phi0, continuous_gain_limit_phi0,
+        plant_gain, delay, predicted, message."""
     def noise_check(self, sigma_q: float, sigma_qd: float, z: float = 1.0) -> dict[str, Any]:
         """sigma_s per joint for these sensor figures, delta_s, the noise on q
         or q' alone at which z sigma_s reaches it, reached, message."""
@@ -332,6 +338,8 @@ class PpItsmcRobust(Controller):
         surface_offset_decay: float = ...,
         widen_recovery: float = ...,
         compensator_delay: int = ...,
+        delay_prediction: int = ...,
+        prediction_bandwidth: float = ...,
     ) -> PpItsmcRobust:
         """Robust PP-ITSMC on the nominal `arm`; keywords: PpItsmc's and the fixes'."""
     @staticmethod
@@ -349,6 +357,12 @@ class PpItsmcRobust(Controller):
         """The phi at which the sampled super-twisting loop (period dt, delay
         in control periods) loses stability: phi_critical, x_critical,
         phi_critical_no_delay, dt, delay, message."""
+    def surface_loop(self, dt: float, plant_gain: float, delay: int = 0) -> dict[str, Any]:
+        """The linear sampled surface loop on a plant of gain plant_gain (model
+        inertia / plant inertia) with a delay of `delay` control periods
+        (predicted if the controller predicts it): stable_phi (intervals),
+        phi_range, holds, spectral_radius_phi0, continuous_gain_limit_phi0,
+        plant_gain, delay, predicted, message."""
     def noise_check(self, sigma_q: float, sigma_qd: float, z: float = 1.0) -> dict[str, Any]:
         """sigma_s per joint for these sensor figures, delta_s, the noise on q
         or q' alone at which z sigma_s reaches it, reached, message."""

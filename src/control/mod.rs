@@ -10,6 +10,7 @@
 //! the initial value plus `sum_{j<k} f_j (t_{j+1} - t_j)`; the first call uses
 //! the initial values. `sgn(0) = 0`.
 
+pub mod delay_predictor;
 pub mod feasibility;
 pub mod itsmc;
 pub mod params;
@@ -21,6 +22,7 @@ pub mod registry;
 pub mod sampled_data;
 pub mod saturation_compensator;
 pub mod sliding_surface;
+pub mod surface_loop;
 
 // Baselines (issue #10).
 pub mod asta_stp;

@@ -1,6 +1,6 @@
 //! PP-ITSMC made to survive real sensing and actuation
 //! (`docs/pp_itsmc_robust.md`): the paper's surface (eq. 20), control law
-//! (eq. 22) and reaching law (eq. 23) unchanged, with five fixes, each a
+//! (eq. 22) and reaching law (eq. 23) unchanged, with six fixes, each a
 //! parameter that switches it off ([`PpItsmcRobustParams`]):
 //!
 //! ```text
@@ -11,6 +11,8 @@
 //! 5  saturation compensator: chi'' = -2 omega chi' - omega^2 chi + M^-1 (sat(tau) - tau);
 //!    the surface is built on z = e - chi against q_d'' + chi'' (without the
 //!    clamp's part), so psi~ = psi + |chi| = (1 + w) psi holds e
+//! 6  delay predictor: a measurement d periods old is advanced by the nominal
+//!    accelerations of the last d calls, q'' = M^-1 (sat(tau) - h^)
 //! ```
 //!
 //! With the nominal model exact, `s' = -u_ar` holds for z whether or not a
@@ -19,6 +21,7 @@
 
 use std::sync::Arc;
 
+use super::delay_predictor::{self as predictor, shifted};
 use super::params::GainCondition;
 use super::pp_itsmc_robust_params::PpItsmcRobustParams;
 use super::reaching_law::AdaptiveSuperTwisting;
@@ -51,7 +54,7 @@ pub const SIGNAL_BLOCKS: [&str; 13] = [
 pub const WIDEN_RETURNED: f64 = 1e-3;
 
 /// Number of f64 per joint in the flat state.
-const FIELDS: usize = HEAD + 2 * HIST;
+const FIELDS: usize = HEAD + 2 * HIST + predictor::MAX_DELAY;
 
 /// chi's history: chi of calls k-2 .. k-MAX_DELAY (k-1's is `chi` itself).
 const HIST: usize = compensator::MAX_DELAY - 1;
@@ -92,9 +95,15 @@ struct JointState {
     chi_a: f64,
     chid_a: f64,
     t_a: f64,
+    /// The low-passed nominal acceleration (fix 6): the bias the plant does
+    /// not follow, removed from the prediction.
+    acc_mean: f64,
     /// chi and chi' of the calls before the latest, newest first.
     chi_hist: [f64; HIST],
     chid_hist: [f64; HIST],
+    /// The nominal acceleration M^-1 (sat(tau) - h^) of the latest calls,
+    /// newest first (fix 6).
+    acc_hist: [f64; predictor::MAX_DELAY],
 }
 
 impl JointState {
@@ -119,11 +128,13 @@ impl JointState {
             self.chi_a,
             self.chid_a,
             self.t_a,
+            self.acc_mean,
         ];
         let mut out = [0.0; FIELDS];
         out[..HEAD].copy_from_slice(&head);
         out[HEAD..HEAD + HIST].copy_from_slice(&self.chi_hist);
-        out[HEAD + HIST..].copy_from_slice(&self.chid_hist);
+        out[HEAD + HIST..HEAD + 2 * HIST].copy_from_slice(&self.chid_hist);
+        out[HEAD + 2 * HIST..].copy_from_slice(&self.acc_hist);
         out
     }
 
@@ -148,8 +159,10 @@ impl JointState {
             chi_a: f[16],
             chid_a: f[17],
             t_a: f[18],
+            acc_mean: f[19],
             chi_hist: std::array::from_fn(|k| f[HEAD + k]),
             chid_hist: std::array::from_fn(|k| f[HEAD + HIST + k]),
+            acc_hist: std::array::from_fn(|k| f[HEAD + 2 * HIST + k]),
         }
     }
 
@@ -165,7 +178,7 @@ impl JointState {
 }
 
 /// The named fields before the history blocks.
-const HEAD: usize = 19;
+const HEAD: usize = 20;
 
 const FIELD_NAMES: [&str; FIELDS] = [
     "i_surface",
@@ -187,19 +200,18 @@ const FIELD_NAMES: [&str; FIELDS] = [
     "chi_a",
     "chid_a",
     "t_a",
+    "acc_mean",
     "chi_hist[0]",
     "chi_hist[1]",
     "chi_hist[2]",
     "chid_hist[0]",
     "chid_hist[1]",
     "chid_hist[2]",
+    "acc_hist[0]",
+    "acc_hist[1]",
+    "acc_hist[2]",
+    "acc_hist[3]",
 ];
-
-/// `[newest, hist[0], .., hist[HIST - 2]]`.
-#[inline]
-fn shifted(hist: &[f64; HIST], newest: f64) -> [f64; HIST] {
-    std::array::from_fn(|k| if k == 0 { newest } else { hist[k - 1] })
-}
 
 /// One joint's values of the latest call, for the logged signals.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -259,6 +271,9 @@ pub struct PpItsmcRobust {
     joints_next: Vec<JointState>,
     last_next: Vec<JointStep>,
     acc: Vec<f64>,
+    /// The state the law acts on: the measurement, or its prediction (fix 6).
+    q_now: Vec<f64>,
+    qd_now: Vec<f64>,
     out: Vec<f64>,
     ws: Workspace,
     /// M^(q) and the lost torque / acceleration while a torque saturates.
@@ -312,6 +327,8 @@ impl PpItsmcRobust {
             joints_next: vec![JointState::default(); n],
             last_next: vec![JointStep::default(); n],
             acc: vec![0.0; n],
+            q_now: vec![0.0; n],
+            qd_now: vec![0.0; n],
             out: vec![0.0; n],
             ws: Workspace::new(n),
             mass: nalgebra::DMatrix::zeros(n, n),
@@ -429,6 +446,17 @@ impl Controller for PpItsmcRobust {
             p.phi_cap * self.critical_x / dt
         } else {
             f64::INFINITY
+        };
+        // Fix 6: the measurement advanced over the delay it is told.
+        let dp = p.delay_prediction;
+        let (q, qd) = if dp > 0 {
+            for i in 0..n {
+                let acc = &self.joints[i].acc_hist[..dp];
+                (self.q_now[i], self.qd_now[i]) = predictor::predict(q[i], qd[i], acc, dt);
+            }
+            (&self.q_now[..], &self.qd_now[..])
+        } else {
+            (q, qd)
         };
         // Pass 1: the compensator (fix 5) and the transformation of z = e - chi.
         // The latest call was clamped: chi is unforced from this call on
@@ -568,6 +596,8 @@ impl Controller for PpItsmcRobust {
                 t_a: step.anchor.2,
                 chi_hist: shifted(&prev.chi_hist, prev.chi),
                 chid_hist: shifted(&prev.chid_hist, prev.chid),
+                acc_hist: shifted(&prev.acc_hist, self.acc[i]),
+                acc_mean: prev.acc_mean,
             };
         }
         self.model.rnea_into(
@@ -604,7 +634,7 @@ impl Controller for PpItsmcRobust {
                 }
                 self.last_next[i].saturated = j.saturated;
             }
-            if any && compensate {
+            if any && (compensate || dp > 0) {
                 // The acceleration the clamp takes away, through the nominal
                 // M^(q): it drives every joint's chi (M^ couples them).
                 self.model
@@ -621,13 +651,35 @@ impl Controller for PpItsmcRobust {
                 })?;
                 chol.solve_mut(&mut self.lost);
                 for (j, &da) in self.joints_next.iter_mut().zip(self.lost.iter()) {
-                    j.da = da;
+                    if compensate {
+                        j.da = da;
+                    }
+                    // The nominal acceleration the clamped torque produces.
+                    j.acc_hist[0] += da;
                 }
+            }
+        }
+        // Fix 6: the prediction uses the acceleration's part above the bias
+        // the plant does not follow (its low-passed value, bandwidth wb).
+        if dp > 0 {
+            let wb = p.prediction_bandwidth;
+            let beta = if wb > 0.0 {
+                1.0 - (-wb * dt).exp()
+            } else {
+                0.0
+            };
+            for (j, prev) in self.joints_next.iter_mut().zip(&self.joints) {
+                let a = j.acc_hist[0];
+                j.acc_mean = prev.acc_mean + beta * (a - prev.acc_mean);
+                j.acc_hist[0] = a - j.acc_mean;
             }
         }
         for (i, (j, step)) in self.joints_next.iter().zip(&self.last_next).enumerate() {
             let values = j.fields();
-            if !(step.s.is_finite() && values.iter().all(|x| x.is_finite())) {
+            // x * 0 is NaN for an infinite or NaN x, 0 otherwise: one
+            // branch-free pass instead of a test per field.
+            let poisoned = values.iter().fold(step.s * 0.0, |acc, x| acc + x * 0.0);
+            if !poisoned.is_finite() {
                 let (name, value) = std::iter::once(("s", step.s))
                     .chain(FIELD_NAMES.into_iter().zip(values))
                     .find(|(_, x)| !x.is_finite())
@@ -782,7 +834,7 @@ impl Controller for PpItsmcRobust {
 impl super::Registered for PpItsmcRobust {
     const NAME: &'static str = "pp_itsmc_robust";
     const SUMMARY: &'static str =
-        "PP-ITSMC for real sensing and actuation: leaky, capped adaptation, dead band from the sensors, anti-windup, s(0) = 0, envelope widening under saturation";
+        "PP-ITSMC for real sensing and actuation: leaky, capped adaptation, dead band from the sensors, anti-windup, s(0) = 0, envelope widening under saturation, delay prediction";
     type Params = PpItsmcRobustParams;
 
     fn validate(params: &PpItsmcRobustParams, n: usize) -> Result<()> {

@@ -86,6 +86,17 @@ pub struct PpItsmcRobustParams {
     /// with: the surface is built on `e - chi(t - d h)`, as the measured e is
     /// that old; at most [`super::saturation_compensator::MAX_DELAY`].
     pub compensator_delay: usize,
+    /// Fix 6, delay predictor: the measurement is taken as this many control
+    /// periods old and advanced to the call by the nominal model's
+    /// accelerations of the controller's own torques over those periods
+    /// (`super::delay_predictor`); at most
+    /// [`super::delay_predictor::MAX_DELAY`] [0: off]. With it, set
+    /// `compensator_delay` to the delay it does not predict (0 for all).
+    pub delay_prediction: usize,
+    /// Bandwidth wb, 1/s, of the low-pass whose output (the acceleration
+    /// bias the plant does not follow: model error, payload) the predictor
+    /// leaves out; 0: none (the whole nominal acceleration is predicted).
+    pub prediction_bandwidth: f64,
 }
 
 impl Default for PpItsmcRobustParams {
@@ -120,6 +131,8 @@ impl Default for PpItsmcRobustParams {
             surface_offset_decay: 10.0,
             widen_recovery: 20.0,
             compensator_delay: 0,
+            delay_prediction: 0,
+            prediction_bandwidth: 10.0,
         }
     }
 }
@@ -156,6 +169,7 @@ impl PpItsmcRobustParams {
         self.anti_windup = false;
         self.zero_initial_surface = false;
         self.widen_recovery = 0.0;
+        self.delay_prediction = 0;
         self
     }
 
@@ -181,12 +195,20 @@ impl PpItsmcRobustParams {
                 &format!("must be <= {}", super::saturation_compensator::MAX_DELAY),
             ));
         }
+        if self.delay_prediction > super::delay_predictor::MAX_DELAY {
+            return Err(Error::invalid(
+                "delay_prediction",
+                self.delay_prediction,
+                &format!("must be <= {}", super::delay_predictor::MAX_DELAY),
+            ));
+        }
         for (name, x) in [
             ("dead_band_z", self.dead_band_z),
             ("sensor_sigma_q", self.sensor_sigma_q),
             ("sensor_sigma_qd", self.sensor_sigma_qd),
             ("surface_offset_decay", self.surface_offset_decay),
             ("widen_recovery", self.widen_recovery),
+            ("prediction_bandwidth", self.prediction_bandwidth),
         ] {
             rule::non_negative(name, x)?;
             rule::finite(name, x)?;

@@ -14,6 +14,7 @@ use super::errors::{BuildErr, IntoPy};
 use super::robust::PyPpItsmcRobust;
 use super::trajectory::PyIkTrajectory;
 use crate::control::sampled_data as sd;
+use crate::control::surface_loop::{continuous_gain_limit, SurfaceLoop};
 use crate::control::{feasibility, AnyController, Controller, GainCondition, PpItsmcParams};
 use crate::error::rule;
 use crate::model::SerialChain;
@@ -34,6 +35,10 @@ struct Envelope<'a> {
     paper: PpItsmcParams,
     chain: &'a SerialChain,
     psi: Vec<PerformanceFunction>,
+    /// pp_itsmc_robust's delay predictor (periods, low-pass 1/s) and phi cap
+    /// (the fraction and the x* it applies to); the paper's controller has none.
+    prediction: (usize, f64),
+    cap: Option<(f64, f64)>,
 }
 
 impl<'a> Envelope<'a> {
@@ -44,11 +49,15 @@ impl<'a> Envelope<'a> {
                 paper: p.params().clone(),
                 chain: p.model(),
                 psi: (0..n).map(|i| *p.performance(i)).collect(),
+                prediction: (0, 0.0),
+                cap: None,
             }),
             AnyController::PpItsmcRobust(p) => Ok(Envelope {
                 paper: p.params().paper(),
                 chain: p.model(),
                 psi: (0..n).map(|i| *p.performance(i)).collect(),
+                prediction: (p.params().delay_prediction, p.params().prediction_bandwidth),
+                cap: (p.params().phi_cap > 0.0).then(|| (p.params().phi_cap, p.critical_x())),
             }),
             other => Err(input_error(format!(
                 "this check needs a pp_itsmc or pp_itsmc_robust controller, got `{}`",
@@ -99,6 +108,80 @@ fn sampled_data<'py>(
             p.phi0
         ),
     )?;
+    Ok(d)
+}
+
+/// The surface loop with a plant of gain `plant_gain` (fix 6,
+/// [`crate::control::surface_loop`]): the stable phi intervals between phi0
+/// and the largest phi the controller reaches (its cap, or the fast loop's
+/// limit for this delay).
+fn surface_loop<'py>(
+    py: Python<'py>,
+    c: &Envelope<'_>,
+    dt: f64,
+    plant_gain: f64,
+    delay: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    rule::positive("dt", dt).param_err(py)?;
+    rule::positive("plant_gain", plant_gain).param_err(py)?;
+    rule::finite("plant_gain", plant_gain).param_err(py)?;
+    if delay > 1000 {
+        return Err(input_error(format!(
+            "delay must be <= 1000 control periods, got {delay}"
+        )));
+    }
+    let p = c.paper_params();
+    let (told, bandwidth) = c.prediction;
+    let predicted = told.min(delay);
+    if predicted > 0 && predicted < delay {
+        return Err(input_error(format!(
+            "the controller predicts {predicted} of the {delay} periods of delay; this check \
+             models a delay predicted whole or not at all"
+        )));
+    }
+    let lp = SurfaceLoop {
+        kp: p.kp,
+        alpha20: p.alpha20,
+        alpha40: p.alpha40,
+        h: dt,
+        plant_gain,
+        delay,
+        predicted: predicted > 0,
+        bandwidth,
+    };
+    let lo = p.phi0.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = match c.cap {
+        Some((frac, x)) => frac * x / dt,
+        None => sd::critical_x(p.alpha20, p.alpha40, delay) / dt,
+    };
+    let hi = hi.max(lo * (1.0 + 1e-9));
+    let bands = lp.stable_phi(lo, hi, 200);
+    let how = if predicted > 0 { " (predicted)" } else { "" };
+    let d = PyDict::new(py);
+    d.set_item("stable_phi", bands.clone())?;
+    d.set_item("phi_range", (lo, hi))?;
+    d.set_item("holds", !bands.is_empty())?;
+    d.set_item("spectral_radius_phi0", lp.spectral_radius(lo))?;
+    d.set_item(
+        "continuous_gain_limit_phi0",
+        continuous_gain_limit(p.kp, p.alpha20, p.alpha40, lo),
+    )?;
+    d.set_item("plant_gain", plant_gain)?;
+    d.set_item("delay", delay)?;
+    d.set_item("predicted", predicted > 0)?;
+    let message = if bands.is_empty() {
+        format!(
+            "no phi in [{lo:.4}, {hi:.4}] keeps the sampled surface loop stable for a plant gain \
+             {plant_gain} (model inertia / plant inertia) and a delay of {delay} periods{how}: \
+             psi will be lost"
+        )
+    } else {
+        format!(
+            "the sampled surface loop is stable for a plant gain {plant_gain} and a delay of \
+             {delay} periods{how} at phi in {bands:.4?} (of [{lo:.4}, {hi:.4}])"
+        )
+    };
+    d.set_item("message", message)?;
     Ok(d)
 }
 
@@ -200,6 +283,25 @@ macro_rules! diagnostics_methods {
                 delay: usize,
             ) -> PyResult<Bound<'py, PyDict>> {
                 sampled_data(py, &Envelope::of(slf.as_super())?, dt, delay)
+            }
+
+            /// The linear sampled loop of the sliding surface and the
+            /// reaching law on a plant whose inertia is the model's over
+            /// `plant_gain` (an eigenvalue of M^-1 M^: < 1 on a heavier
+            /// plant), period `dt`, a measurement delay of `delay` control
+            /// periods (predicted if the controller predicts it, fix 6):
+            /// dict with `stable_phi` (intervals of phi between phi0 and the
+            /// largest phi the controller reaches), `phi_range`, `holds`,
+            /// `spectral_radius_phi0`, `continuous_gain_limit_phi0`, `message`.
+            #[pyo3(signature = (dt, plant_gain, delay = 0))]
+            fn surface_loop<'py>(
+                slf: PyRef<'py, Self>,
+                py: Python<'py>,
+                dt: f64,
+                plant_gain: f64,
+                delay: usize,
+            ) -> PyResult<Bound<'py, PyDict>> {
+                surface_loop(py, &Envelope::of(slf.as_super())?, dt, plant_gain, delay)
             }
 
             /// The noise the sliding variable sees for sensor figures

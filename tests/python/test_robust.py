@@ -98,7 +98,8 @@ def test_instep_matches_the_python_loop_bit_for_bit_with_sensing(case):
     envelope = cfg.pp_itsmc(arm)
     loop = dict(encoder_counts=2**17, qd_estimator="levant", torque_rate_limit=1e5, torque_limit=400.0,
                 delay_steps=1, control_period=2)
-    ctrl = pp.PpItsmcRobust(arm, **{**cfg_dict["pp_itsmc"], "sensor_sigma_q": 1.4e-5, "torque_limit": 400.0})
+    ctrl = pp.PpItsmcRobust(arm, **{**cfg_dict["pp_itsmc"], "sensor_sigma_q": 1.4e-5, "torque_limit": 400.0,
+                                    "delay_prediction": 1})
     steps = 400
     a = run_episode(plant, pp.ClosedLoop(ctrl, ref, eff, **loop), steps, q0, np.zeros(3), ref, envelope.psi, "a")
     b = run_episode_fast(plant, pp.ClosedLoop(ctrl, ref, eff, **loop), steps, q0, np.zeros(3), ref, envelope.psi,
@@ -136,3 +137,49 @@ def test_torque_limit_widens_only_after_a_clamp_and_returns_in_the_stated_time(c
         assert rep["returned"], rep
         back = t[np.nonzero(w[:, j] > 1e-3)[0].max()]
         assert back - rep["last_saturated"] <= rep["return_bound"] + 1e-9, rep
+
+
+def test_heavy_plant_with_a_delay_is_predicted_to_fail_and_the_delay_predictor_holds_psi(case):
+    """Fix 6 on sweep_harsh's heaviest kind of plant (mass x1.95, a 5 kg
+    payload) with a 2 ms delay: the surface-loop check on the plant's gain
+    (the smallest eigenvalue of M^-1 M^ at q0) finds no stable phi without
+    the prediction and a band with it; in MuJoCo the robust controller
+    without the prediction leaves psi within 3 s, with it it keeps psi on
+    the true state at every step."""
+    import mujoco
+
+    cfg, cfg_dict, arm, _, ref, eff, q0 = case
+    steps = 3000
+    plant = MujocoPlant.build(PlantParams(mass_scale=1.95, payload_mass=5.0), DEFAULT_MJCF, timestep=0.001,
+                              nuserdata=userdata_size(3, 2))
+    plant.reset(q0, np.zeros(3))
+    mujoco.mj_forward(plant.model, plant.data)
+    m = np.zeros((3, 3))
+    mujoco.mj_fullM(plant.model, plant.data, m)
+    b = float(np.min(np.linalg.eigvals(np.linalg.solve(m, arm.mass_matrix(q0))).real))
+    assert 0.2 < b < 0.35, b
+    ref = cfg.trajectory(arm).tabulated(0.001, steps + 1)
+    eff = cfg.plant_effects(3).tabulated(0.001, steps + 1)
+    envelope = cfg.pp_itsmc(arm)
+    base = {**cfg_dict["pp_itsmc"], "cap_delay": 2}
+    late = pp.PpItsmcRobust(arm, **base, compensator_delay=2)
+    predicted = pp.PpItsmcRobust(arm, **base, delay_prediction=2)
+    check_late, check_pred = late.surface_loop(0.001, b, delay=2), predicted.surface_loop(0.001, b, delay=2)
+    assert not check_late["holds"] and "psi will be lost" in check_late["message"]
+    assert check_pred["holds"] and check_pred["predicted"], check_pred
+    assert late.surface_loop(0.001, 1.0, delay=2)["holds"]
+    with pytest.raises(ValueError):
+        late.surface_loop(0.001, 0.0)
+    with pytest.raises(ValueError):
+        predicted.surface_loop(0.001, 0.5, delay=3)  # predicts 2 of 3 periods
+    runs = {}
+    for name, ctrl in (("late", late), ("predicted", predicted)):
+        res = run_episode(plant, pp.ClosedLoop(ctrl, ref, eff, delay_steps=2), steps, q0, np.zeros(3), ref,
+                          envelope.psi, name)
+        runs[name] = res
+    assert runs["late"].status == "envelope_exit", runs["late"].status
+    res = runs["predicted"]
+    assert res.status == "ok" and res.data.shape[0] == steps
+    e = np.stack([res.log[f"e{i}"] for i in (1, 2, 3)], 1)
+    psi = np.stack([res.log[f"psi{i}"] for i in (1, 2, 3)], 1)
+    assert np.all(np.abs(e) < psi)

@@ -171,7 +171,7 @@ QD_ESTIMATORS = ("measured", "difference", "levant")
 
 #: ``robust_ablation`` codes: one fix changed from its default, as PpItsmcRobust
 #: keywords (4 adds conditional integration, off by default; the others
-#: switch a fix off).
+#: switch a fix off; 7 leaves the delay to the compensator's alignment).
 ABLATIONS: tuple[dict[str, Any], ...] = (
     {},
     {"leakage": 0.0},
@@ -180,6 +180,7 @@ ABLATIONS: tuple[dict[str, Any], ...] = (
     {"anti_windup": True},
     {"zero_initial_surface": False},
     {"widen_recovery": 0.0},
+    {"delay_prediction": 0},
 )
 
 
@@ -189,7 +190,10 @@ def robust_options(cfg: SweepConfig, s: Sample, loop: ClosedLoop) -> dict[str, A
     figures of q and q' over the joints, the latency in control periods
     (the delay, plus the difference estimator's lag 1/(2 pi f_c) + h/2) for
     the phi cap, the measurement delay in control periods for the saturation
-    compensator, the torque limit; then the sample's ablation."""
+    compensator, the torque limit; then the sample's ablation. The
+    measurement delay is predicted away (fix 6, ``delay_prediction``, up
+    to its limit of 4 periods); what is not predicted, the compensator's
+    chi is aligned with."""
     fig = loop.sensor_figures(float(cfg.dt))
     period = int(s.scalar("control_period"))
     h = period * float(cfg.dt)
@@ -202,9 +206,12 @@ def robust_options(cfg: SweepConfig, s: Sample, loop: ClosedLoop) -> dict[str, A
         "sensor_sigma_q": float(np.max(fig["sigma_q"])),
         "sensor_sigma_qd": float(np.max(fig["sigma_qd"])),
         "cap_delay": int(math.ceil(lag - 1e-9)),
-        # The measurement's own age, for the saturation compensator.
-        "compensator_delay": int(round(int(s.scalar("delay_steps")) / period)),
     }
+    # The measurement's own age, in control periods: predicted (fix 6); the
+    # rest is what the saturation compensator's chi is aligned with.
+    age = int(round(int(s.scalar("delay_steps")) / period))
+    kw["delay_prediction"] = min(age, PREDICTION_MAX)
+    kw["compensator_delay"] = age - kw["delay_prediction"]
     lim = s.scalar("torque_limit")
     if math.isfinite(lim):
         kw["torque_limit"] = lim
@@ -213,7 +220,13 @@ def robust_options(cfg: SweepConfig, s: Sample, loop: ClosedLoop) -> dict[str, A
     if "phi_cap" in s.values:
         kw["phi_cap"] = s.scalar("phi_cap")
     kw.update(ABLATIONS[int(s.scalar("robust_ablation"))])
+    if kw["delay_prediction"] == 0:
+        kw["compensator_delay"] = age
     return kw
+
+
+#: The longest delay ``pp_itsmc_robust`` predicts, control periods.
+PREDICTION_MAX = 4
 
 
 def _plant_kwargs(cfg: SweepConfig, s: Sample) -> dict[str, Any]:

@@ -182,7 +182,7 @@ def _run_shard(cfg: SweepConfig, shard: int, mode: str, nthread: int) -> dict[st
 
 
 #: Fields per joint of ``pp_itsmc_robust``'s flat state (docs/pp_itsmc_robust.md, "State").
-ROBUST_FIELDS = 25
+ROBUST_FIELDS = 30
 
 
 def _widening(res: list, ctrl: list[str], loops: list, n: int) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
