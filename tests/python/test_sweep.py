@@ -348,6 +348,46 @@ def test_grid_walks_the_cartesian_product(tmp_path):
     assert cfg.max_delay == 1
 
 
+def test_paired_grid_parameters_share_the_random_draws(tmp_path):
+    """``[sweep] paired``: samples that differ only in a paired grid
+    parameter get the same random plant and noise seed; the other grid
+    parameter and the plant block still change them; a paired name that is
+    not a grid parameter is refused with its line."""
+    text = textwrap.dedent(f"""\
+        [sweep]
+        seed = 3
+        samples = 24
+        controllers = ["pp_itsmc_robust"]
+        experiment = "{PAPER}"
+        paired = ["robust_ablation"]
+        [params]
+        mass_scale = {{ dist = "loguniform", low = 0.5, high = 2.0 }}
+        robust_ablation = {{ dist = "grid", values = [0, 2, 5] }}
+        delay_steps = {{ dist = "grid", values = [0, 1] }}
+        """)
+    cfg = parse_sweep_config(text, "paired.toml")
+    unpaired = parse_sweep_config(text.replace('paired = ["robust_ablation"]\n', ""), "unpaired.toml")
+    s = [draw_sample(cfg, i) for i in range(24)]
+    # Grid order (the parameters' order): delay_steps slowest, then
+    # robust_ablation; 6 cells, 4 plant blocks.
+    for i in range(24):
+        block, cell = divmod(i, 6)
+        twin = block * 6 + (cell // 3) * 3  # robust_ablation at its first point
+        assert s[i].scalar("mass_scale") == s[twin].scalar("mass_scale")
+        assert s[i].noise_seed == s[twin].noise_seed
+        assert s[i].scalar("robust_ablation") == (0, 2, 5)[cell % 3]
+        # At the paired parameter's first point nothing moves.
+        assert draw_sample(unpaired, twin).scalar("mass_scale") == s[twin].scalar("mass_scale")
+    assert len({x.scalar("mass_scale") for x in s}) == 8  # 4 blocks x 2 delays
+    assert len({draw_sample(unpaired, i).scalar("mass_scale") for i in range(24)}) == 24
+    assert cfg.sha256 != unpaired.sha256
+    for bad, msg in (('paired = ["mass_scale"]', "not a grid parameter"),
+                     ('paired = ["delay_steps", "delay_steps"]', "named twice")):
+        with pytest.raises(SweepConfigError, match=msg) as exc:
+            parse_sweep_config(text.replace('paired = ["robust_ablation"]', bad), "bad.toml")
+        assert "line 6" in str(exc.value)
+
+
 def test_distributions_stay_in_their_domains(tmp_path):
     cfg = parse_sweep_config(textwrap.dedent(f"""\
         [sweep]
@@ -617,7 +657,7 @@ _SHIPPED = {
     "sweep_harsh.toml": (1000, {"ITSMC", "PP-ITSMC", "PP-ITSMC-ROBUST"}),
     "sweep_plant_limits.toml": (1000, {"ITSMC", "PP-ITSMC"}),
     "sweep_sensing.toml": (360, {"ITSMC", "PP-ITSMC", "PP-ITSMC-ROBUST"}),
-    "sweep_ablation.toml": (1792, {"PP-ITSMC-ROBUST"}),
+    "sweep_ablation.toml": (2048, {"PP-ITSMC-ROBUST"}),
     "sweep_encoder.toml": (400, {"ITSMC", "PP-ITSMC", "PP-ITSMC-ROBUST"}),
     "sweep_encoder_harsh.toml": (480, {"ITSMC", "PP-ITSMC", "PP-ITSMC-ROBUST"}),
     "sweep_compensator.toml": (1152, {"PP-ITSMC-ROBUST"}),

@@ -114,6 +114,9 @@ def test_per_omega_table_covers_every_setting(swept):
         cells = _row(md, "Per compensator omega", str(w))
         sel = (d["controller"] == "PP-ITSMC-ROBUST") & np.isfinite(d["torque_limit"]) & (d["compensator_omega"] == w)
         assert int(cells[2]) == sel.sum()
+        # Neither kept nor back: outside otherwise + exits, and how many were predicted infeasible.
+        bad = int(cells[5]) + int(cells[6])
+        assert cells[7].endswith(f" of {bad}") and 0 <= int(cells[7].split()[0]) <= bad
 
 
 def test_per_imperfection_rows_give_kept_rms_chattering_and_peak(swept):
@@ -145,3 +148,49 @@ def test_controller_parameters_of_a_sample_reach_the_robust_controller(swept):
         assert kw["widen_recovery"] == s.scalar("compensator_omega")
         assert kw["compensator_delay"] == int(s.scalar("delay_steps"))
         assert "phi_cap" not in kw  # not named: the controller's default
+
+
+def test_paired_ablation_table_counts_lost_and_gained_on_the_same_plants(tmp_path):
+    """A sweep paired over ``robust_ablation``: each change runs on the
+    defaults' plants (same parameters, same noise seed), and the table's
+    lost / gained and predicted-infeasible counts are those of summary.csv
+    matched plant by plant."""
+    (tmp_path / "a.toml").write_text(textwrap.dedent(f"""
+        [sweep]
+        seed = 5
+        samples = 12
+        controllers = ["pp_itsmc_robust"]
+        experiment = "{PAPER.as_posix()}"
+        duration = 1.0
+        transient = 0.5
+        paired = ["robust_ablation"]
+        [params]
+        mass_scale = {{ dist = "uniform", low = 1.0, high = 1.9 }}
+        payload_mass = {{ dist = "uniform", low = 0.0, high = 5.0 }}
+        noise_qd = 1e-4
+        robust_ablation = {{ dist = "grid", values = [0, 2] }}
+        torque_limit = {{ dist = "grid", values = [inf, 120.0] }}
+    """))
+    cfg = load_sweep_config(tmp_path / "a.toml")
+    run_sweep(cfg, tmp_path / "out", progress=False, figures=False, report=False)
+    compare.write_comparison(tmp_path / "out", tmp_path / "a.toml")
+    d = read_summary(tmp_path / "out" / "summary.csv")
+    md = (tmp_path / "out" / "comparison.md").read_text()
+    kept = d["envelope_held"].astype(bool)
+    by = {(int(d["sample"][k]) // 4, d["torque_limit"][k], d["robust_ablation"][k]): k for k in range(len(kept))}
+    lost = gained = 0
+    for (block, lim, code), k in by.items():
+        if code != 2:
+            continue
+        b = by[(block, lim, 0.0)]
+        assert d["mass_scale"][k] == d["mass_scale"][b] and d["payload_mass"][k] == d["payload_mass"][b]
+        lost += int(kept[b] and not kept[k])
+        gained += int(kept[k] and not kept[b])
+    row = _row(md, "Ablation", "phi_cap = 0.0")
+    assert row[7] == f"{lost} / {gained}"
+    assert _row(md, "Ablation", "defaults")[7] == "–"
+    need = compare._need({**d, "controller": np.full(len(kept), "pp_itsmc_robust")}, cfg)
+    assert np.isfinite(need[np.isfinite(d["torque_limit"])]).all()
+    for code, label in ((0.0, "defaults"), (2.0, "phi_cap = 0.0")):
+        sel = (d["robust_ablation"] == code) & ~kept
+        assert _row(md, "Ablation", label)[6] == f"{int((sel & (need > d['torque_limit'])).sum())} of {int(sel.sum())}"

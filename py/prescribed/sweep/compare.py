@@ -77,6 +77,8 @@ def _outcomes(d: dict[str, np.ndarray], sel: np.ndarray) -> dict[str, Any]:
     bound = d["widen_bound_max"][sel] if "widen_bound_max" in d else nan
     peak = d["widen_peak_max"][sel] if "widen_peak_max" in d else nan
     widened = ok & ~held & np.isfinite(ret) & (peak > 0)
+    bad = np.zeros(len(sel), dtype=bool)
+    bad[np.flatnonzero(sel)] = (ok & ~held & ~widened) | ~ok
     return {
         "n": int(sel.sum()),
         "held": int(held.sum()),
@@ -85,6 +87,8 @@ def _outcomes(d: dict[str, np.ndarray], sel: np.ndarray) -> dict[str, Any]:
         "return_max": float(np.max(ret[widened])) if widened.any() else float("nan"),
         "not_back": int((ok & ~held & ~widened).sum()),
         "exits": int((~ok).sum()),
+        # Over every row: the rows of sel neither kept nor back (outside otherwise, or exits).
+        "bad_mask": bad,
     }
 
 
@@ -121,13 +125,20 @@ def reference_torque_peaks(cfg: SweepConfig, samples: list[int], step: float = 0
     return out
 
 
-def _feasibility_lines(d: dict[str, np.ndarray], cfg: SweepConfig) -> list[str]:
+def _need(d: dict[str, np.ndarray], cfg: SweepConfig) -> np.ndarray:
+    """Per row, the torque the row's true plant needs on the reference
+    (:func:`reference_torque_peaks`; NaN for rows without a torque limit or
+    not pp_itsmc_robust's)."""
+    robust = (d["controller"] == "pp_itsmc_robust") & np.isfinite(d["torque_limit"])
+    peaks = reference_torque_peaks(cfg, sorted({int(x) for x in d["sample"][robust]})) if robust.any() else {}
+    return np.asarray([peaks.get(int(i), np.nan) if r else np.nan for i, r in zip(d["sample"], robust)])
+
+
+def _feasibility_lines(d: dict[str, np.ndarray], cfg: SweepConfig, need: np.ndarray) -> list[str]:
     lim = d["torque_limit"]
     robust = (d["controller"] == "pp_itsmc_robust") & np.isfinite(lim)
     if not robust.any():
         return []
-    peaks = reference_torque_peaks(cfg, sorted({int(x) for x in d["sample"][robust]}))
-    need = np.asarray([peaks.get(int(i), np.nan) for i in d["sample"]])
     infeasible = robust & (need > lim)
     o_in, o_ok = _outcomes(d, infeasible), _outcomes(d, robust & ~infeasible)
     setup = plants.Setup(cfg)
@@ -150,22 +161,80 @@ def _feasibility_lines(d: dict[str, np.ndarray], cfg: SweepConfig) -> list[str]:
     return lines
 
 
-def _compensator_lines(d: dict[str, np.ndarray]) -> list[str]:
+def _compensator_lines(d: dict[str, np.ndarray], need: np.ndarray | None) -> list[str]:
     """pp_itsmc_robust's outcomes per compensator omega (and per ablation code
-    where that varies too), torque-limited runs only."""
+    where that varies too), torque-limited runs only; of the runs neither
+    kept nor back, how many were predicted infeasible."""
     robust = (d["controller"] == "pp_itsmc_robust") & np.isfinite(d["torque_limit"])
     codes = np.unique(d["robust_ablation"]) if "robust_ablation" in d else np.array([0.0])
+    infeasible = (need > d["torque_limit"]) if need is not None else None
     lines = ["", "## Per compensator omega (pp_itsmc_robust, torque-limited runs)", "",
              "| omega (1/s) | change from the defaults | runs | kept psi | widened and back | "
-             "outside psi otherwise | exits |", "|---:|---|---:|---|---|---:|---:|"]
+             "outside psi otherwise | exits | outside or exits, predicted infeasible |",
+             "|---:|---|---:|---|---|---:|---:|---:|"]
     for w in np.unique(d["compensator_omega"]):
         for c in codes:
             sel = robust & (d["compensator_omega"] == w)
             if "robust_ablation" in d:
                 sel &= d["robust_ablation"] == c
             o = _outcomes(d, sel)
+            inf = "–"
+            if infeasible is not None:
+                bad = o["not_back"] + o["exits"]
+                inf = f"{int((sel & infeasible & o['bad_mask']).sum())} of {bad}"
             lines.append(f"| {w:g} | {_value('robust_ablation', float(c))} | {o['n']} | {_frac(o['held'], o['n'])} | "
-                         f"{_back(o)} | {o['not_back']} | {o['exits']} |")
+                         f"{_back(o)} | {o['not_back']} | {o['exits']} | {inf} |")
+    return lines
+
+
+def _pairs(d: dict[str, np.ndarray], cfg: SweepConfig | None, sel: np.ndarray,
+           base: np.ndarray) -> tuple[int, int] | None:
+    """On a sweep paired over ``robust_ablation``: of the plants both the
+    rows ``sel`` and the defaults' rows ``base`` ran, how many the defaults
+    kept psi on and ``sel`` did not (lost), and the reverse (gained). Rows
+    are matched on every parameter column but ``robust_ablation`` (the paired
+    draws are equal bit for bit). None when the sweep is not paired so."""
+    if cfg is None or "robust_ablation" not in cfg.paired:
+        return None
+    cols = [c for c in cfg.columns() if c != "robust_ablation"]
+    key = lambda k: tuple(float(d[c][k]) for c in cols)  # noqa: E731
+    kept = d["envelope_held"].astype(bool)
+    ref = {key(k): kept[k] for k in np.flatnonzero(base)}
+    lost = gained = 0
+    for k in np.flatnonzero(sel):
+        other = ref.get(key(k))
+        if other is None:
+            continue
+        lost += int(other and not kept[k])
+        gained += int(kept[k] and not other)
+    return lost, gained
+
+
+def _ablation_lines(d: dict[str, np.ndarray], cfg: SweepConfig | None, need: np.ndarray | None) -> list[str]:
+    infeasible = (need > d["torque_limit"]) if need is not None else np.zeros(len(d["controller"]), bool)
+    robust = d["controller"] == "pp_itsmc_robust"
+    base = robust & (d["robust_ablation"] == 0)
+    lines = ["", "## Ablation (pp_itsmc_robust, one fix changed alone)", "",
+             "Per change: the outcomes; of the runs not kept, how many were predicted infeasible "
+             "(the torque limit below what the true plant needs on the reference; `–`: no "
+             "feasibility data); on a sweep paired over the changes (`[sweep] paired`), against the "
+             "defaults on the same plants and noise, the runs the change lost (defaults kept psi, "
+             "the change did not) and gained.", "",
+             "| change from the defaults | runs | kept psi | widened and back | outside psi otherwise | exits "
+             "| not kept, predicted infeasible | vs defaults: lost / gained | RMS e ss median | chattering median "
+             "| peak torque median |",
+             "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for v in np.unique(d["robust_ablation"]):
+        sel = robust & (d["robust_ablation"] == v)
+        o = _outcomes(d, sel)
+        bad = sel & ~d["envelope_held"].astype(bool)
+        inf = f"{int((bad & infeasible).sum())} of {int(bad.sum())}" if need is not None else "–"
+        pr = _pairs(d, cfg, sel, base) if v != 0 else None
+        vs = f"{pr[0]} / {pr[1]}" if pr is not None else "–"
+        lines.append(f"| {_value('robust_ablation', float(v))} | {o['n']} | {_frac(o['held'], o['n'])} | "
+                     f"{o['widened_back']} | {o['not_back']} | {o['exits']} | {inf} | {vs} | "
+                     f"{_med(d['rmse_ss_worst'][sel])} | {_med(d['chattering_ss_total'][sel])} | "
+                     f"{_med(d['peak_torque_max'][sel])} |")
     return lines
 
 
@@ -216,20 +285,14 @@ def comparison_markdown(folder: Path, cfg: SweepConfig | None = None) -> str:
                              f"{_frac(int(d['envelope_held'][sel].astype(bool).sum()), int(sel.sum()))} | "
                              f"{_med(d['rmse_ss_worst'][sel])} | {_med(d['chattering_ss_total'][sel])} | "
                              f"{_med(d['peak_torque_max'][sel])} |")
+    need = None
     if cfg is not None:
-        lines += _feasibility_lines(d, cfg)
+        need = _need(d, cfg)
+        lines += _feasibility_lines(d, cfg, need)
     if "compensator_omega" in d and np.unique(d["compensator_omega"]).size > 1:
-        lines += _compensator_lines(d)
+        lines += _compensator_lines(d, need)
     if "robust_ablation" in d and np.unique(d["robust_ablation"]).size > 1:
-        lines += ["", "## Ablation (pp_itsmc_robust, one fix changed alone)", "",
-                  "| change from the defaults | runs | kept psi | widened and back | outside psi otherwise | exits | RMS e ss median | chattering median | peak torque median |",
-                  "|---|---:|---|---:|---:|---:|---:|---:|---:|"]
-        for v in np.unique(d["robust_ablation"]):
-            sel = (d["controller"] == "pp_itsmc_robust") & (d["robust_ablation"] == v)
-            o = _outcomes(d, sel)
-            lines.append(f"| {_value('robust_ablation', float(v))} | {o['n']} | {_frac(o['held'], o['n'])} | "
-                         f"{o['widened_back']} | {o['not_back']} | {o['exits']} | {_med(d['rmse_ss_worst'][sel])} | "
-                         f"{_med(d['chattering_ss_total'][sel])} | {_med(d['peak_torque_max'][sel])} |")
+        lines += _ablation_lines(d, cfg, need)
     return "\n".join(lines) + "\n"
 
 

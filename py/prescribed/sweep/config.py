@@ -190,6 +190,8 @@ class SweepConfig:
     map_bins: tuple[int, int]
     map_color: str
     warnings: tuple[str, ...] = ()
+    #: Grid parameters over which the random draws are shared (``[sweep] paired``).
+    paired: tuple[str, ...] = ()
     experiment: dict = field(default_factory=dict, compare=False, hash=False)
 
     @property
@@ -477,6 +479,15 @@ def parse_sweep_config(text: str, source: str = "<string>", base_dir: Optional[P
     if sw.friction_model == "mujoco" and not exp["plant"].get("friction", True):
         warnings.append("friction_model = \"mujoco\" but the experiment has plant.friction = false: no friction at all")
 
+    # Pairing: grid parameters only, each once.
+    grid_names = [p.name for p in specs if p.dist == "grid"]
+    for i, name in enumerate(sw.paired):
+        if name not in grid_names:
+            raise where.error(["sweep", "paired", i],
+                              f"{name!r} is not a grid parameter of this sweep (grid: {', '.join(grid_names) or 'none'})")
+        if sw.paired.index(name) != i:
+            raise where.error(["sweep", "paired", i], f"{name!r} is named twice")
+
     # Report: the maps' axes must be parameter columns.
     cols_all = [c for p in specs for c in param_columns(p, n)]
     varied = [c for p in specs if p.varied for c in param_columns(p, n)]
@@ -523,6 +534,7 @@ def parse_sweep_config(text: str, source: str = "<string>", base_dir: Optional[P
         map_bins=bins,
         map_color=rep.map_color,
         warnings=tuple(warnings),
+        paired=tuple(sw.paired),
         experiment=exp,
     )
 

@@ -9,7 +9,10 @@ parameters take their point ``i mod G`` of the Cartesian product of every
 grid (the first declared varies slowest). The measurement-noise seed of the
 loop comes from stream :data:`~prescribed.sweep.config.NOISE_STREAM`; it is
 the same for every controller of the sample (common random numbers, so the
-controllers are compared on the same noise).
+controllers are compared on the same noise). With ``[sweep] paired``, the
+random draws and the noise seed of sample ``i`` are those of the sample with
+the paired grid parameters at their first point (:func:`draw_index`): samples
+that differ only there share their plant and noise.
 """
 
 from __future__ import annotations
@@ -21,7 +24,7 @@ import numpy as np
 
 from .config import NOISE_STREAM, PARAMETERS, ParamSpec, SweepConfig, param_columns
 
-__all__ = ["Sample", "draw_sample", "draw_samples", "noise_seed"]
+__all__ = ["Sample", "draw_index", "draw_sample", "draw_samples", "noise_seed"]
 
 _MAX_REDRAWS = 100_000
 
@@ -75,6 +78,19 @@ def _grid_digits(cfg: SweepConfig, i: int) -> dict[str, int]:
     return out
 
 
+def draw_index(cfg: SweepConfig, i: int) -> int:
+    """The index whose random streams sample ``i`` draws from: ``i`` with the
+    grid digits of ``cfg.paired`` set to 0 (``i`` itself without pairing)."""
+    if not cfg.paired:
+        return i
+    stride = cfg.grid_size
+    for p in cfg.grid:
+        stride //= len(p.values)
+        if p.name in cfg.paired:
+            i -= ((i % cfg.grid_size) // stride % len(p.values)) * stride
+    return i
+
+
 def _draw(p: ParamSpec, rng: np.random.Generator, digit: int | None) -> np.ndarray:
     info = PARAMETERS[p.name]
     w = p.width
@@ -118,14 +134,15 @@ def draw_sample(cfg: SweepConfig, i: int) -> Sample:
         raise IndexError(f"sample {i} out of range (the sweep has {cfg.samples})")
     i = int(i)
     digits = _grid_digits(cfg, i)
+    j = draw_index(cfg, i)
     values = {}
     for p in cfg.params:
-        rng = None if p.dist in ("fixed", "grid") else _rng(cfg.seed, i, PARAMETERS[p.name].pid)
+        rng = None if p.dist in ("fixed", "grid") else _rng(cfg.seed, j, PARAMETERS[p.name].pid)
         v = _draw(p, rng, digits.get(p.name))  # type: ignore[arg-type]
         if not all(PARAMETERS[p.name].in_domain(float(x)) for x in v):  # pragma: no cover
             raise ValueError(f"sample {i}: {p.name} = {v} left its domain")
         values[p.name] = v
-    return Sample(i, values, noise_seed(cfg.seed, i))
+    return Sample(i, values, noise_seed(cfg.seed, j))
 
 
 def draw_samples(cfg: SweepConfig, indices: Iterable[int]) -> list[Sample]:

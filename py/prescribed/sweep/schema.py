@@ -115,6 +115,10 @@ class SweepTable(_Table):
     shard_size: Annotated[int, Field(ge=1, le=10**6)] = 32
     worst_cases: Annotated[int, Field(ge=0, le=1000)] = 2
     chunk: Annotated[int, Field(ge=1, le=10**8)] = 1000
+    #: Grid parameters over which the random draws are shared: samples that
+    #: differ only in these points get the same plant and noise (a paired
+    #: comparison, e.g. of an ablation's changes).
+    paired: list[str] = []
 
 
 # --------------------------------------------------------------------------
