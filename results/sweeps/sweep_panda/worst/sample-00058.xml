@@ -27,7 +27,7 @@
   <option timestep="0.001">
     <flag autoreset="disable" />
   </option>
-  <size nuserdata="659" />
+  <size nuserdata="729" />
   <asset>
     <material name="Face636_001" shininess="0.45" rgba="0.901961 0.921569 0.929412 1" />
     <material name="Part__Feature017_001" shininess="0.45" />

@@ -1,13 +1,13 @@
 <!--
-  prescribed sweep 'saturation compensator: omega and conditional integration' (sweep_compensator.toml), sample 136 of 1152, seed 19
-  sampled parameters: mass_scale = 1.9847309975990408, com_shift_1_x = -0.012866731228166292, com_shift_1_y = 0.010056169697107289, com_shift_1_z = -0.013859110530966943, com_shift_2_x = 0.0034568910612847764, com_shift_2_y = 0.009225069211725188, com_shift_2_z = 0.005611120317451121, com_shift_3_x = 0.00357334819310417, com_shift_3_y = -0.007567939845585387, com_shift_3_z = 0.0018383226328490937, payload_mass = 2.0538702943387, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 1.9568746596713533, disturbance_scale = 0.6007870959456294, frequency_scale = 1.5632317743110298, noise_q = 0.0, noise_qd = 0.0001, delay_steps = 2.0, torque_limit = 200.0, control_period = 1.0, encoder_bits = 0.0, qd_estimator = 0.0, robust_ablation = 0.0, compensator_omega = 5.0
+  prescribed sweep 'harsh: far plants and an imperfect loop' (sweep_harsh.toml), sample 23 of 1080, seed 7
+  sampled parameters: mass_scale = 1.7522452104809216, com_shift_1_x = 0.0019494919135974553, com_shift_1_y = -0.009432932679441463, com_shift_1_z = 0.015784122880388843, com_shift_2_x = 0.015805609022357146, com_shift_2_y = 0.0006941007454269851, com_shift_2_z = -0.0036133984970261714, com_shift_3_x = -0.006757790298351793, com_shift_3_y = -0.006123957951906177, com_shift_3_z = -0.001586698008788424, payload_mass = 4.372727747362194, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 0.9336070433433786, disturbance_scale = 1.6094366207876605, frequency_scale = 0.868208357064021, noise_q = 0.0, noise_qd = 0.0001, delay_steps = 1.0, torque_limit = 200.0, control_period = 1.0, encoder_bits = 0.0, qd_estimator = 0.0, robust_ablation = 0.0
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
-       friction_scale = 1.9568746596713533
-       disturbance_scale = 0.6007870959456294
-       frequency_scale = 1.5632317743110298
+       friction_scale = 0.9336070433433786
+       disturbance_scale = 1.6094366207876605
+       frequency_scale = 0.868208357064021
        
        [friction_model]
        coulomb = [0.01, 0.01, 0.01]
@@ -18,15 +18,15 @@
        frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
        state_gain = [3.0, 2.0, 3.0]
        state_exponent = 0.8
-  loop (not in this file): noise_q = 0.0, noise_qd = 0.0001, delay_steps = 2, control_period = 1, seed = 3826413679590476, torque_limit = 200.0
-  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 136
+  loop (not in this file): noise_q = 0.0, noise_qd = 0.0001, delay_steps = 1, control_period = 1, seed = 2732104520602142, torque_limit = 200.0
+  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 23
 -->
 <mujoco model="arm3dof">
   <compiler angle="radian" inertiafromgeom="false" autolimits="false" />
   <option timestep="0.001">
     <flag contact="disable" autoreset="disable" />
   </option>
-  <size nuserdata="323" nkey="1" />
+  <size nuserdata="353" nkey="1" />
   <default>
     <joint limited="false" />
     <geom contype="0" conaffinity="0" group="1" density="0" />
@@ -43,16 +43,16 @@
   <worldbody>
     <geom name="base_plate" size="0.14 0.01" pos="0 0 0.01" type="cylinder" material="base_mat" />
     <body name="link1">
-      <inertial pos="-0.012866731228166292 0.010056169697107289 0.21114088946903306" mass="39.69461995198082" diaginertia="0.7333581036128456 0.7333581036128456 0.1270227838463386" />
+      <inertial pos="0.0019494919135974553 -0.009432932679441463 0.24078412288038886" mass="35.04490420961843" diaginertia="0.6474546052727005 0.6474546052727005 0.11214369347077899" />
       <joint name="joint1" />
       <geom name="link1_geom" size="0.08 0.225" pos="0 0 0.225" quat="0 1 0 0" type="cylinder" material="link1_mat" />
       <body name="link2" pos="0 0 0.45">
-        <inertial pos="0.30345689106128476 0.009225069211725188 0.005611120317451121" mass="29.770964963985612" diaginertia="0.03721370620498202 0.9117358020220593 0.9117358020220593" />
+        <inertial pos="0.31580560902235716 0.0006941007454269851 -0.0036133984970261714" mass="26.283678157213824" diaginertia="0.03285459769651728 0.8049376435646733 0.8049376435646733" />
         <joint name="joint2" axis="0 -1 0" />
         <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
         <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
         <body name="link3" pos="0.6 0 0">
-          <inertial pos="0.33137193653773656 -0.006858226184205783 0.0016659266158118565" mass="21.90118027032911" fullinertia="0.01599073927743057 0.7669111598085355 0.7670114711060684 -0.004175438259039246 0.0010142525984972509 2.5894441700391323e-05" />
+          <inertial pos="0.3545053877350585 -0.004900930735834974 -0.001269815550797315" mass="21.89517985217141" fullinertia="0.014158011003913722 0.8619900452645836 0.8621124741201796 -0.00657395313619584 -0.0017032903284098452 -3.4003629837486154e-05" />
           <joint name="joint3" axis="0 -1 0" />
           <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
           <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />

@@ -1,13 +1,13 @@
 <!--
-  prescribed sweep "17-bit encoder and q' estimated, with sweep_harsh's noise and delay" (sweep_encoder_harsh.toml), sample 323 of 480, seed 21
-  sampled parameters: mass_scale = 1.7482478176599154, com_shift_1_x = -0.002341921445337268, com_shift_1_y = -0.009240163976734753, com_shift_1_z = -0.0045606866688078715, com_shift_2_x = 0.0035046594903300004, com_shift_2_y = 0.017067622770337992, com_shift_2_z = -0.005206424757311709, com_shift_3_x = -0.003485828332605919, com_shift_3_y = -0.012981099290384332, com_shift_3_z = -0.0010508866864151172, payload_mass = 4.18202654369089, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 1.566918235569207, disturbance_scale = 2.3092413508987044, frequency_scale = 1.2310935673912964, noise_q = 1e-05, noise_qd = 0.0, delay_steps = 2.0, torque_limit = inf, control_period = 1.0, encoder_bits = 17.0, qd_estimator = 1.0, robust_ablation = 0.0
+  prescribed sweep "17-bit encoder and q' estimated, with sweep_harsh's noise and delay" (sweep_encoder_harsh.toml), sample 152 of 480, seed 21
+  sampled parameters: mass_scale = 1.8664521888541172, com_shift_1_x = 0.010405778077554155, com_shift_1_y = 0.008275968677099507, com_shift_1_z = 0.0017486531770863128, com_shift_2_x = 0.0020107798770090234, com_shift_2_y = 0.02294435423124519, com_shift_2_z = -0.022930542089505384, com_shift_3_x = -0.006999189233272129, com_shift_3_y = 0.011266434274552041, com_shift_3_z = 0.006543650607288606, payload_mass = 4.655047083410106, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 0.5334113871348343, disturbance_scale = 2.092579275995005, frequency_scale = 1.0759759375090159, noise_q = 1e-06, noise_qd = 0.0, delay_steps = 2.0, torque_limit = inf, control_period = 1.0, encoder_bits = 17.0, qd_estimator = 1.0, robust_ablation = 0.0
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
-       friction_scale = 1.566918235569207
-       disturbance_scale = 2.3092413508987044
-       frequency_scale = 1.2310935673912964
+       friction_scale = 0.5334113871348343
+       disturbance_scale = 2.092579275995005
+       frequency_scale = 1.0759759375090159
        
        [friction_model]
        coulomb = [0.01, 0.01, 0.01]
@@ -18,15 +18,15 @@
        frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
        state_gain = [3.0, 2.0, 3.0]
        state_exponent = 0.8
-  loop (not in this file): noise_q = 1e-05, noise_qd = 0.0, delay_steps = 2, control_period = 1, seed = 2819265691307981, encoder_counts = 131072, qd_estimator = 'difference'
-  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 323
+  loop (not in this file): noise_q = 1e-06, noise_qd = 0.0, delay_steps = 2, control_period = 1, seed = 575082970721459, encoder_counts = 131072, qd_estimator = 'difference'
+  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 152
 -->
 <mujoco model="arm3dof">
   <compiler angle="radian" inertiafromgeom="false" autolimits="false" />
   <option timestep="0.001">
     <flag contact="disable" autoreset="disable" />
   </option>
-  <size nuserdata="323" nkey="1" />
+  <size nuserdata="353" nkey="1" />
   <default>
     <joint limited="false" />
     <geom contype="0" conaffinity="0" group="1" density="0" />
@@ -43,16 +43,16 @@
   <worldbody>
     <geom name="base_plate" size="0.14 0.01" pos="0 0 0.01" type="cylinder" material="base_mat" />
     <body name="link1">
-      <inertial pos="-0.002341921445337268 -0.009240163976734753 0.22043931333119213" mass="34.96495635319831" diaginertia="0.6459775686253387 0.6459775686253387 0.1118878603302346" />
+      <inertial pos="0.010405778077554155 0.008275968677099507 0.2267486531770863" mass="37.32904377708235" diaginertia="0.6896540837815963 0.6896540837815963 0.1194529400866635" />
       <joint name="joint1" />
       <geom name="link1_geom" size="0.08 0.225" pos="0 0 0.225" quat="0 1 0 0" type="cylinder" material="link1_mat" />
       <body name="link2" pos="0 0 0.45">
-        <inertial pos="0.30350465949033 0.017067622770337992 -0.005206424757311709" mass="26.22371726489873" diaginertia="0.032779646581123416 0.8031013412375236 0.8031013412375236" />
+        <inertial pos="0.30201077987700903 0.02294435423124519 -0.022930542089505384" mass="27.996782832811757" diaginertia="0.034995978541014695 0.85740147425486 0.85740147425486" />
         <joint name="joint2" axis="0 -1 0" />
         <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
         <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
         <body name="link3" pos="0.6 0 0">
-          <inertial pos="0.3550978229489445 -0.010475281479196102 -0.0008480278593271677" mass="21.664504720290047" fullinertia="0.014558384251746104 0.8422974264969237 0.8428623743206314 -0.013295078396723007 -0.001076304908345539 -4.6037144332977624e-05" />
+          <inertial pos="0.35428391947978005 0.009017431213077501 0.005237408553202958" mass="23.31956897195128" fullinertia="0.015564080453234005 0.9187127914108147 0.9190261809317994 0.01288677199536055 0.007484757940132192 -0.00027467998727956144" />
           <joint name="joint3" axis="0 -1 0" />
           <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
           <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />

@@ -1,13 +1,13 @@
 <!--
-  prescribed sweep "17-bit encoder and q' estimated, with sweep_harsh's noise and delay" (sweep_encoder_harsh.toml), sample 173 of 480, seed 21
-  sampled parameters: mass_scale = 1.9563742499914412, com_shift_1_x = 0.0019208949562174633, com_shift_1_y = -0.0017930881822101948, com_shift_1_z = 0.0003855664794308269, com_shift_2_x = -0.0016283206083141037, com_shift_2_y = 0.018603374581112418, com_shift_2_z = -0.01650013240767998, com_shift_3_x = 0.014522744029314083, com_shift_3_y = 0.0030932799489330923, com_shift_3_z = -0.018540858737494857, payload_mass = 3.0417576567626927, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 1.495183063555783, disturbance_scale = 1.115890892910661, frequency_scale = 0.9291665747643564, noise_q = 3e-07, noise_qd = 0.0, delay_steps = 2.0, torque_limit = inf, control_period = 1.0, encoder_bits = 17.0, qd_estimator = 1.0, robust_ablation = 0.0
+  prescribed sweep "phi cap: delay against estimated q'" (sweep_phi_cap.toml), sample 328 of 720, seed 23
+  sampled parameters: mass_scale = 1.5279368722175055, com_shift_1_x = 0.0007933433072908301, com_shift_1_y = -0.007710985139838061, com_shift_1_z = 0.006348811965946443, com_shift_2_x = 0.0026393209821982096, com_shift_2_y = -0.013931310107241303, com_shift_2_z = -0.016383955640821842, com_shift_3_x = 0.0012710882261739603, com_shift_3_y = -0.015995652967490854, com_shift_3_z = 0.005280662210895533, payload_mass = 4.312500970809507, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 0.6837213867259287, disturbance_scale = 1.9109473376195523, frequency_scale = 1.5897112527712145, noise_q = 0.0, noise_qd = 0.0, delay_steps = 2.0, torque_limit = inf, control_period = 1.0, encoder_bits = 0.0, qd_estimator = 1.0, robust_ablation = 0.0, phi_cap = 0.6
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
-       friction_scale = 1.495183063555783
-       disturbance_scale = 1.115890892910661
-       frequency_scale = 0.9291665747643564
+       friction_scale = 0.6837213867259287
+       disturbance_scale = 1.9109473376195523
+       frequency_scale = 1.5897112527712145
        
        [friction_model]
        coulomb = [0.01, 0.01, 0.01]
@@ -18,15 +18,15 @@
        frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
        state_gain = [3.0, 2.0, 3.0]
        state_exponent = 0.8
-  loop (not in this file): noise_q = 3e-07, noise_qd = 0.0, delay_steps = 2, control_period = 1, seed = 100698279684490, encoder_counts = 131072, qd_estimator = 'difference'
-  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 173
+  loop (not in this file): noise_q = 0.0, noise_qd = 0.0, delay_steps = 2, control_period = 1, seed = 4316957471614509, qd_estimator = 'difference'
+  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 328
 -->
 <mujoco model="arm3dof">
   <compiler angle="radian" inertiafromgeom="false" autolimits="false" />
   <option timestep="0.001">
     <flag contact="disable" autoreset="disable" />
   </option>
-  <size nuserdata="323" nkey="1" />
+  <size nuserdata="353" nkey="1" />
   <default>
     <joint limited="false" />
     <geom contype="0" conaffinity="0" group="1" density="0" />
@@ -43,16 +43,16 @@
   <worldbody>
     <geom name="base_plate" size="0.14 0.01" pos="0 0 0.01" type="cylinder" material="base_mat" />
     <body name="link1">
-      <inertial pos="0.0019208949562174633 -0.0017930881822101948 0.22538556647943084" mass="39.12748499982882" diaginertia="0.7228802853718375 0.7228802853718375 0.12520795199945223" />
+      <inertial pos="0.0007933433072908301 -0.007710985139838061 0.23134881196594645" mass="30.55873744435011" diaginertia="0.5645726742843683 0.5645726742843683 0.09778795982192036" />
       <joint name="joint1" />
       <geom name="link1_geom" size="0.08 0.225" pos="0 0 0.225" quat="0 1 0 0" type="cylinder" material="link1_mat" />
       <body name="link2" pos="0 0 0.45">
-        <inertial pos="0.2983716793916859 0.018603374581112418 -0.01650013240767998" mass="29.345613749871617" diaginertia="0.03668201718733952 0.8987094210898182 0.8987094210898182" />
+        <inertial pos="0.3026393209821982 -0.013931310107241303 -0.016383955640821842" mass="22.919053083262583" diaginertia="0.028648816354078226 0.7018960006749165 0.7018960006749165" />
         <joint name="joint2" axis="0 -1 0" />
         <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
         <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
         <body name="link3" pos="0.6 0 0">
-          <inertial pos="0.3529360780923495 0.002677053459628959 -0.016046032317515283" mass="22.605500156677103" fullinertia="0.016581127277070486 0.8101813230213399 0.8093015665788721 0.0023246264101253913 -0.013933614350828656 0.00015097724594918493" />
+          <inertial pos="0.36702636029675095 -0.012474739954490516 0.004118299390610007" mass="19.591869692984563" fullinertia="0.013177803828847246 0.7647192477013298 0.7654859856340125 -0.016070817298871644 0.005305476292892463 0.00028408551788455767" />
           <joint name="joint3" axis="0 -1 0" />
           <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
           <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />

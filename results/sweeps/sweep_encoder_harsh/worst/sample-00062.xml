@@ -1,13 +1,13 @@
 <!--
-  prescribed sweep 'ablation of pp_itsmc_robust' (sweep_ablation.toml), sample 345 of 1792, seed 13
-  sampled parameters: mass_scale = 1.9834247176553628, com_shift_1_x = -0.000978263459502995, com_shift_1_y = 0.00549887941611695, com_shift_1_z = -0.00021854183189064024, com_shift_2_x = -0.00956426076644576, com_shift_2_y = -0.02231280244936105, com_shift_2_z = -0.007068491016818107, com_shift_3_x = -0.004602928287423603, com_shift_3_y = 0.009990949002699536, com_shift_3_z = -0.0015370800429194704, payload_mass = 2.991554224347745, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 0.7238651015395183, disturbance_scale = 1.9735551333962862, frequency_scale = 1.91653020978726, noise_q = 0.0, noise_qd = 0.0, delay_steps = 0.0, torque_limit = 200.0, control_period = 1.0, encoder_bits = 0.0, qd_estimator = 0.0, robust_ablation = 2.0
+  prescribed sweep "17-bit encoder and q' estimated, with sweep_harsh's noise and delay" (sweep_encoder_harsh.toml), sample 62 of 480, seed 21
+  sampled parameters: mass_scale = 1.8493485057744616, com_shift_1_x = 0.006837018942163404, com_shift_1_y = 0.004553359157393023, com_shift_1_z = 0.006695113658810843, com_shift_2_x = 0.007235354909306156, com_shift_2_y = 0.0038172883577865064, com_shift_2_z = -0.00045845741950737275, com_shift_3_x = 0.00314329011340826, com_shift_3_y = 0.0050306097414907795, com_shift_3_z = 0.0024051036744585723, payload_mass = 4.482050172168145, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 0.7084830628912737, disturbance_scale = 2.9848668332285087, frequency_scale = 0.7042870694687515, noise_q = 0.0, noise_qd = 0.0, delay_steps = 2.0, torque_limit = inf, control_period = 1.0, encoder_bits = 17.0, qd_estimator = 1.0, robust_ablation = 0.0
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
-       friction_scale = 0.7238651015395183
-       disturbance_scale = 1.9735551333962862
-       frequency_scale = 1.91653020978726
+       friction_scale = 0.7084830628912737
+       disturbance_scale = 2.9848668332285087
+       frequency_scale = 0.7042870694687515
        
        [friction_model]
        coulomb = [0.01, 0.01, 0.01]
@@ -18,15 +18,15 @@
        frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
        state_gain = [3.0, 2.0, 3.0]
        state_exponent = 0.8
-  loop (not in this file): noise_q = 0.0, noise_qd = 0.0, delay_steps = 0, control_period = 1, seed = 1479044486870040, torque_limit = 200.0
-  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 345
+  loop (not in this file): noise_q = 0.0, noise_qd = 0.0, delay_steps = 2, control_period = 1, seed = 71295679127908, encoder_counts = 131072, qd_estimator = 'difference'
+  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 62
 -->
 <mujoco model="arm3dof">
   <compiler angle="radian" inertiafromgeom="false" autolimits="false" />
   <option timestep="0.001">
     <flag contact="disable" autoreset="disable" />
   </option>
-  <size nuserdata="323" nkey="1" />
+  <size nuserdata="353" nkey="1" />
   <default>
     <joint limited="false" />
     <geom contype="0" conaffinity="0" group="1" density="0" />
@@ -43,16 +43,16 @@
   <worldbody>
     <geom name="base_plate" size="0.14 0.01" pos="0 0 0.01" type="cylinder" material="base_mat" />
     <body name="link1">
-      <inertial pos="-0.000978263459502995 0.00549887941611695 0.22478145816810938" mass="39.668494353107256" diaginertia="0.7328754331736566 0.7328754331736566 0.12693918192994322" />
+      <inertial pos="0.006837018942163404 0.004553359157393023 0.23169511365881085" mass="36.986970115489235" diaginertia="0.6833342728836636 0.6833342728836636 0.11835830436956554" />
       <joint name="joint1" />
       <geom name="link1_geom" size="0.08 0.225" pos="0 0 0.225" quat="0 1 0 0" type="cylinder" material="link1_mat" />
       <body name="link2" pos="0 0 0.45">
-        <inertial pos="0.2904357392335542 -0.02231280244936105 -0.007068491016818107" mass="29.75137076483044" diaginertia="0.03718921345603805 0.9111357296729322 0.9111357296729322" />
+        <inertial pos="0.30723535490930615 0.0038172883577865064 -0.00045845741950737275" mass="27.740227586616925" diaginertia="0.03467528448327115 0.8495444698401433 0.8495444698401433" />
         <joint name="joint2" axis="0 -1 0" />
         <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
         <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
         <body name="link3" pos="0.6 0 0">
-          <inertial pos="0.33531839411709674 0.0086815331723713 -0.0013356300164868926" mass="22.825801400901373" fullinertia="0.016133017019442072 0.8441547103707712 0.844408046505364 0.0079109270973351 -0.0012170743899322376 3.991993192800401e-05" />
+          <inertial pos="0.3610538743214402 0.004049242168011835 0.0019359178543974737" mass="22.97553522991276" fullinertia="0.01490695691057712 0.8801470069022159 0.8802174381700736 0.005387624688338836 0.0025757903316681293 -4.3650001845933444e-05" />
           <joint name="joint3" axis="0 -1 0" />
           <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
           <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />

@@ -1,13 +1,13 @@
 <!--
-  prescribed sweep "phi cap: delay against estimated q'" (sweep_phi_cap.toml), sample 93 of 720, seed 23
-  sampled parameters: mass_scale = 0.5726516004722128, com_shift_1_x = -0.0033403128971792395, com_shift_1_y = -0.004232619725083348, com_shift_1_z = 0.004330256337395318, com_shift_2_x = 0.010356042083076984, com_shift_2_y = -0.012490867908227623, com_shift_2_z = -0.006204399286713513, com_shift_3_x = -0.01916276787618775, com_shift_3_y = 0.017593767471118852, com_shift_3_z = -0.001666313548420031, payload_mass = 0.9818214321043778, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 0.6743603330072703, disturbance_scale = 2.637778616433792, frequency_scale = 1.008452623853531, noise_q = 0.0, noise_qd = 0.0, delay_steps = 2.0, torque_limit = inf, control_period = 1.0, encoder_bits = 17.0, qd_estimator = 1.0, robust_ablation = 0.0, phi_cap = 0.4
+  prescribed sweep 'ablation of pp_itsmc_robust' (sweep_ablation.toml), sample 1066 of 2048, seed 13
+  sampled parameters: mass_scale = 1.8650329345897598, com_shift_1_x = 0.010450201174384555, com_shift_1_y = 0.01070093447787472, com_shift_1_z = -0.0123022762369108, com_shift_2_x = -0.011091527342004739, com_shift_2_y = 0.014310281925653631, com_shift_2_z = -0.01049548681755887, com_shift_3_x = 0.01292268536141886, com_shift_3_y = 0.012162183394077531, com_shift_3_z = -0.0004865434657131681, payload_mass = 4.817677393951053, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 0.9733402319690848, disturbance_scale = 0.6338622282078538, frequency_scale = 0.7628460655005175, noise_q = 0.0, noise_qd = 0.0001, delay_steps = 0.0, torque_limit = 200.0, control_period = 1.0, encoder_bits = 0.0, qd_estimator = 0.0, robust_ablation = 2.0
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
-       friction_scale = 0.6743603330072703
-       disturbance_scale = 2.637778616433792
-       frequency_scale = 1.008452623853531
+       friction_scale = 0.9733402319690848
+       disturbance_scale = 0.6338622282078538
+       frequency_scale = 0.7628460655005175
        
        [friction_model]
        coulomb = [0.01, 0.01, 0.01]
@@ -18,15 +18,15 @@
        frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
        state_gain = [3.0, 2.0, 3.0]
        state_exponent = 0.8
-  loop (not in this file): noise_q = 0.0, noise_qd = 0.0, delay_steps = 2, control_period = 1, seed = 1499370645895394, encoder_counts = 131072, qd_estimator = 'difference'
-  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 93
+  loop (not in this file): noise_q = 0.0, noise_qd = 0.0001, delay_steps = 0, control_period = 1, seed = 2469811889139853, torque_limit = 200.0
+  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 1066
 -->
 <mujoco model="arm3dof">
   <compiler angle="radian" inertiafromgeom="false" autolimits="false" />
   <option timestep="0.001">
     <flag contact="disable" autoreset="disable" />
   </option>
-  <size nuserdata="323" nkey="1" />
+  <size nuserdata="353" nkey="1" />
   <default>
     <joint limited="false" />
     <geom contype="0" conaffinity="0" group="1" density="0" />
@@ -43,16 +43,16 @@
   <worldbody>
     <geom name="base_plate" size="0.14 0.01" pos="0 0 0.01" type="cylinder" material="base_mat" />
     <body name="link1">
-      <inertial pos="-0.0033403128971792395 -0.004232619725083348 0.22933025633739532" mass="11.453032009444255" diaginertia="0.2115947663744826 0.2115947663744826 0.036649702430221615" />
+      <inertial pos="0.010450201174384555 0.01070093447787472 0.2126977237630892" mass="37.3006586917952" diaginertia="0.6891296693309162 0.6891296693309162 0.11936210781374464" />
       <joint name="joint1" />
       <geom name="link1_geom" size="0.08 0.225" pos="0 0 0.225" quat="0 1 0 0" type="cylinder" material="link1_mat" />
       <body name="link2" pos="0 0 0.45">
-        <inertial pos="0.310356042083077 -0.012490867908227623 -0.006204399286713513" mass="8.589774007083191" diaginertia="0.010737217508853989 0.2630618289669227 0.2630618289669227" />
+        <inertial pos="0.28890847265799524 0.014310281925653631 -0.01049548681755887" mass="27.975494018846398" diaginertia="0.034969367523558 0.8567495043271709 0.8567495043271709" />
         <joint name="joint2" axis="0 -1 0" />
         <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
         <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
         <body name="link3" pos="0.6 0 0">
-          <inertial pos="0.3275493793259417 0.01501877208108715 -0.001422434588863901" mass="6.708337436826506" fullinertia="0.004842973275946249 0.2594637706198315 0.25972087682242984 0.004706295122666407 -0.0004457353059050878 2.457104686096826e-05" />
+          <inertial pos="0.3718559345453836 0.009665444891815105 -0.00038666240287195104" mass="23.468006739848654" fullinertia="0.015487501830332338 0.882504630293883 0.8830700559668401 0.013367753823468708 -0.0005347718467424269 2.2655894222290558e-05" />
           <joint name="joint3" axis="0 -1 0" />
           <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
           <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />
