@@ -291,7 +291,7 @@ class PpItsmc(Controller):
         or q' alone at which z sigma_s reaches it, reached, message."""
     def feasibility(
         self,
-        reference: IkTrajectory,
+        reference: IkTrajectory | Reference,
         q0: _Vector,
         qd0: _Vector,
         torque_limit: float,
@@ -368,7 +368,7 @@ class PpItsmcRobust(Controller):
         or q' alone at which z sigma_s reaches it, reached, message."""
     def feasibility(
         self,
-        reference: IkTrajectory,
+        reference: IkTrajectory | Reference,
         q0: _Vector,
         qd0: _Vector,
         torque_limit: float,

@@ -12,7 +12,7 @@ use super::controller::{PyController, PyPpItsmc};
 use super::errors::input_error;
 use super::errors::{BuildErr, IntoPy};
 use super::robust::PyPpItsmcRobust;
-use super::trajectory::PyIkTrajectory;
+use super::trajectory::trajectory_arg;
 use crate::control::sampled_data as sd;
 use crate::control::surface_loop::{continuous_gain_limit, SurfaceLoop};
 use crate::control::{feasibility, AnyController, Controller, GainCondition, PpItsmcParams};
@@ -232,19 +232,20 @@ fn noise_check<'py>(
 fn feasibility_dict<'py>(
     py: Python<'py>,
     c: &Envelope<'_>,
-    reference: &PyIkTrajectory,
+    reference: &Bound<'py, PyAny>,
     q0: &Bound<'py, PyAny>,
     qd0: &Bound<'py, PyAny>,
     torque_limit: f64,
     horizon: f64,
     dt: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let (trajectory, _) = trajectory_arg(reference)?;
     let q0 = read_vec("q0", q0)?;
     let qd0 = read_vec("qd0", qd0)?;
     let p = c.paper_params();
     let f = feasibility::check(
         c.chain(),
-        reference.joint_trajectory().as_ref(),
+        trajectory.as_ref(),
         &c.psi_functions(),
         p.delta_l,
         p.delta_u,
@@ -321,7 +322,7 @@ macro_rules! diagnostics_methods {
             }
 
             /// Whether the envelope can be met under `|tau| <= torque_limit`
-            /// from the initial state (q0, qd0) on `reference` (nominal
+            /// from the initial state (q0, qd0) on `reference` (an IkTrajectory or a Reference; nominal
             /// model; two necessary conditions over `horizon` s on a grid of
             /// `dt`): dict with `feasible`, `reference_peak` (per joint),
             /// `reference_peak_t`, `reference_exceeds`, `initial_exit`
@@ -331,7 +332,7 @@ macro_rules! diagnostics_methods {
             fn feasibility<'py>(
                 slf: PyRef<'py, Self>,
                 py: Python<'py>,
-                reference: PyRef<'py, PyIkTrajectory>,
+                reference: &Bound<'py, PyAny>,
                 q0: &Bound<'py, PyAny>,
                 qd0: &Bound<'py, PyAny>,
                 torque_limit: f64,
@@ -339,7 +340,7 @@ macro_rules! diagnostics_methods {
                 dt: f64,
             ) -> PyResult<Bound<'py, PyDict>> {
                 let env = Envelope::of(slf.as_super())?;
-                feasibility_dict(py, &env, &reference, q0, qd0, torque_limit, horizon, dt)
+                feasibility_dict(py, &env, reference, q0, qd0, torque_limit, horizon, dt)
             }
         }
     };

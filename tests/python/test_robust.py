@@ -81,6 +81,13 @@ def test_diagnostics(case):
     f = c.feasibility(ref, q0, np.zeros(3), 20.0)
     assert not f["feasible"] and f["reference_exceeds"]
     assert c.feasibility(ref, q0, np.zeros(3), 5000.0)["feasible"]
+    # Any joint reference, not only the paper's IK path: at rest at q0 the
+    # arm needs its gravity torque, so 20 N m is too little and 5000 enough.
+    hold = pp.Reference.waypoints([0.0, 1.0], np.stack([q0, q0]))
+    assert not c.feasibility(hold, q0, np.zeros(3), 20.0)["feasible"]
+    assert c.feasibility(hold, q0, np.zeros(3), 5000.0)["feasible"]
+    with pytest.raises(ValueError, match="reference must be"):
+        c.feasibility("paper", q0, np.zeros(3), 100.0)
     r = pp.PpItsmcRobust(arm, sensor_sigma_qd=1e-4)
     assert r.dead_band == pytest.approx([3 * 1e-4 / 0.005] * 3)
     assert r.sampled_data(0.001)["phi_critical"] == pytest.approx(50.0)

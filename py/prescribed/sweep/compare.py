@@ -143,14 +143,19 @@ def _feasibility_lines(d: dict[str, np.ndarray], cfg: SweepConfig, need: np.ndar
     o_in, o_ok = _outcomes(d, infeasible), _outcomes(d, robust & ~infeasible)
     setup = plants.Setup(cfg)
     check = setup.pp.feasibility(setup.reference, setup.q0, setup.qd0, 1e9, horizon=cfg.duration, dt=0.01)
+    nominal = float(np.max(check["reference_peak"]))
+    limits = np.unique(lim[robust])
+    below = limits[limits < nominal]
+    verdict = ("predicts every limit of this sweep feasible" if not below.size else
+               "predicts the limits " + ", ".join(f"{x:g}" for x in below) + " N m infeasible")
     margin = need[robust & ~infeasible] / lim[robust & ~infeasible]
     lines = ["", "## Under a torque limit: pp_itsmc_robust and the feasibility check", "",
              "A run is *predicted infeasible* when the sample's true plant needs more than the "
              "torque limit to follow the reference exactly (MuJoCo inverse dynamics along q_d every "
              "5 ms, minus the injected friction and disturbance there): then no controller can hold "
              "psi there. The controller's own check on the nominal model "
-             f"(`PpItsmc.feasibility`) needs at most {float(np.max(check['reference_peak'])):.4g} N m "
-             "and so predicts every limit of this sweep feasible (it knows neither the payload nor "
+             f"(`PpItsmc.feasibility`) needs at most {nominal:.4g} N m "
+             f"and so {verdict} (it knows neither the payload nor "
              "the mass error). Feasible runs need at most "
              f"{100 * float(np.max(margin)) if margin.size else float('nan'):.0f} % of the limit on the reference.", "",
              "| prediction | runs | kept psi | widened and back | outside psi otherwise | exits |",

@@ -321,8 +321,8 @@ class Setup:
         # MuJoCo's grid of cfg.steps steps as `run` tabulates it (bit-identical
         # to evaluating it at every step; a Cartesian reference's IK is solved
         # one IK step beyond the duration, not further). kind = "paper" is
-        # taken as the IkTrajectory it is (the same IK; PpItsmc.feasibility
-        # takes only that type), so an IkTrajectory or a Reference: Any.
+        # taken as the IkTrajectory it is (the same IK), so an IkTrajectory
+        # or a Reference: Any.
         paper = self.exp.reference_kind == "paper"
         base = self.exp.trajectory(self.arm) if paper else self.exp.reference(self.arm)
         self.reference: Any = base.tabulated(float(cfg.dt), cfg.steps)
