@@ -596,3 +596,61 @@ fn the_delay_predictor_leaves_a_constant_bias_out() {
     };
     assert!(PpItsmcRobust::new(arm(), bad).is_err());
 }
+
+/// Fix 1c: with a bound b_min on the model error, phi starts at and never
+/// falls below the lower edge of the delay-free sampled surface loop's
+/// stable band for b_min (just below it the loop is unstable, just above it
+/// stable; at least Routh's continuous floor); b_min = 1 is phi0; a bound
+/// no phi up to the cap can meet is refused, naming the parameter.
+#[test]
+fn the_phi_floor_is_the_surface_loops_stable_edge_for_the_model_error_bound() {
+    use prescribed::control::surface_loop::{continuous_gain_limit, SurfaceLoop};
+    let b = 0.25;
+    let params = PpItsmcRobustParams {
+        plant_gain_min: b,
+        ..Default::default()
+    };
+    let ctrl = PpItsmcRobust::new(arm(), params.clone()).unwrap();
+    let floor = ctrl.phi_low()[0];
+    let lp = SurfaceLoop {
+        kp: params.kp,
+        alpha20: params.alpha20,
+        alpha40: params.alpha40,
+        h: params.design_period,
+        plant_gain: b,
+        delay: 0,
+        predicted: false,
+        bandwidth: 0.0,
+    };
+    assert!(floor > 1.0, "{floor}");
+    assert!(lp.spectral_radius(floor * (1.0 - 1e-6)) >= 1.0);
+    assert!(lp.spectral_radius(floor * (1.0 + 1e-6)) < 1.0);
+    assert!(continuous_gain_limit(params.kp, params.alpha20, params.alpha40, floor) < b);
+    // A run on the paper's plant: phi never below the floor.
+    let reference = reference();
+    let mut c = PpItsmcRobust::new(arm(), params).unwrap();
+    let (log, _) = run(&mut c, &mut paper_plant(&reference), &reference, 1e-3, 2000).unwrap();
+    let phi_block = 5 * 3; // signal block 5 (phi) of n = 3
+    for row in &log.signals {
+        for i in 0..3 {
+            assert!(
+                row[phi_block + i] >= floor * (1.0 - 1e-12),
+                "{}",
+                row[phi_block + i]
+            );
+        }
+    }
+    let plain = PpItsmcRobust::new(arm(), PpItsmcRobustParams::default()).unwrap();
+    assert_eq!(plain.phi_low(), &PpItsmcRobustParams::default().phi0[..]);
+    for bad in [0.01, 0.0, 1.5, f64::NAN] {
+        let err = PpItsmcRobust::new(
+            arm(),
+            PpItsmcRobustParams {
+                plant_gain_min: bad,
+                ..Default::default()
+            },
+        )
+        .unwrap_err();
+        assert!(err.to_string().contains("plant_gain_min"), "{err}");
+    }
+}

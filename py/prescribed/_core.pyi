@@ -329,6 +329,8 @@ class PpItsmcRobust(Controller):
         leakage: float = ...,
         phi_cap: float = ...,
         cap_delay: int = ...,
+        plant_gain_min: float = ...,
+        design_period: float = ...,
         dead_band_z: float = ...,
         sensor_sigma_q: float = ...,
         sensor_sigma_qd: float = ...,
@@ -350,6 +352,10 @@ class PpItsmcRobust(Controller):
     @property
     def dead_band(self) -> _F64Array:
         """The dead band delta_s of each joint (fix 2)."""
+    @property
+    def phi_low(self) -> _F64Array:
+        """phi's lower bound per joint (fix 1c): phi0, raised to the floor of
+        plant_gain_min."""
     def widening(self) -> list[dict[str, Any]]:
         """Per joint: peak, last_saturated, last_widened (s or None), returned,
         return_bound (the stated return time, s after last_saturated)."""

@@ -4,7 +4,8 @@
 //! parameter that switches it off ([`PpItsmcRobustParams`]):
 //!
 //! ```text
-//! 1  phi' = eta 1{|s| >= delta_s,i} - lambda (phi - phi0),  phi <= c_phi x*/h
+//! 1  phi' = eta 1{|s| >= delta_s,i} - lambda (phi - phi0),  phi <= c_phi x*/h,
+//!    phi >= the surface loop's floor for the model-error bound b_min
 //! 2  delta_s,i = max(delta_s, z sigma_s,i)                 (sensor figures)
 //! 3  any |tau_j| > tau_max: f_surface = f_reach = 0, no growth of phi (anti-windup)
 //! 4  s = Kp pi1 + integral(...) + pi1' + c,  c(0) = -s_raw(0),  c' = -kappa c
@@ -28,6 +29,7 @@ use super::reaching_law::AdaptiveSuperTwisting;
 use super::sampled_data;
 use super::saturation_compensator::{self as compensator, Discretised};
 use super::sliding_surface::IntegralTerminalSurface;
+use super::surface_loop::SurfaceLoop;
 use super::{check_step_inputs, elapsed, indexed, Controller};
 use crate::error::{Error, Result};
 use crate::model::{SerialChain, Workspace};
@@ -213,6 +215,52 @@ const FIELD_NAMES: [&str; FIELDS] = [
     "acc_hist[3]",
 ];
 
+/// phi's lower bound per joint (fix 1c): with `plant_gain_min` b_min < 1,
+/// phi0 raised to the lower edge of the stable band of the delay-free
+/// sampled surface loop for b_min at `design_period`, searched between the
+/// smallest phi0 and the delay-free fast loop's limit (times `phi_cap` when
+/// the cap is on); an `Err` naming `plant_gain_min` when no phi there is
+/// stable. A cap lowered by a delay below the floor wins at run time.
+fn phi_floor(p: &PpItsmcRobustParams) -> Result<Vec<f64>> {
+    if p.plant_gain_min >= 1.0 {
+        return Ok(p.phi0.clone());
+    }
+    let h = p.design_period;
+    let lo = p.phi0.iter().copied().fold(f64::INFINITY, f64::min);
+    let free = sampled_data::critical_x(p.alpha20, p.alpha40, 0) / h;
+    let hi = if p.phi_cap > 0.0 {
+        p.phi_cap * free
+    } else {
+        free
+    };
+    let lp = SurfaceLoop {
+        kp: p.kp,
+        alpha20: p.alpha20,
+        alpha40: p.alpha40,
+        h,
+        plant_gain: p.plant_gain_min,
+        delay: 0,
+        predicted: false,
+        bandwidth: 0.0,
+    };
+    let bands = if hi > lo {
+        lp.stable_phi(lo, hi, 200)
+    } else {
+        Vec::new()
+    };
+    let Some(&(floor, _)) = bands.first() else {
+        return Err(Error::invalid(
+            "plant_gain_min",
+            p.plant_gain_min,
+            &format!(
+                "leaves no phi in [{lo}, {hi}] at which the sampled surface loop (period {h} s) \
+                 is stable: the plant may be too much heavier than the model for these gains"
+            ),
+        ));
+    };
+    Ok(p.phi0.iter().map(|&x| x.max(floor)).collect())
+}
+
 /// One joint's values of the latest call, for the logged signals.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 struct JointStep {
@@ -262,6 +310,9 @@ pub struct PpItsmcRobust {
     delta_s: Vec<f64>,
     /// x* = phi* h of the sampled loop for `cap_delay` (fix 1b).
     critical_x: f64,
+    /// phi's lower bound per joint: phi0, raised to the floor of
+    /// `plant_gain_min` (fix 1c); also the value leakage returns to.
+    phi_low: Vec<f64>,
     // State.
     has_prev: bool,
     t_prev: f64,
@@ -311,7 +362,11 @@ impl PpItsmcRobust {
         } else {
             f64::INFINITY
         };
-        let joints = p.phi0.iter().map(|&phi| JointState::initial(phi)).collect();
+        let phi_low = phi_floor(p)?;
+        let joints = phi_low
+            .iter()
+            .map(|&phi| JointState::initial(phi))
+            .collect();
         Ok(PpItsmcRobust {
             model,
             surface,
@@ -320,6 +375,7 @@ impl PpItsmcRobust {
             psi,
             delta_s,
             critical_x,
+            phi_low,
             has_prev: false,
             t_prev: 0.0,
             joints,
@@ -356,6 +412,12 @@ impl PpItsmcRobust {
     /// The dead band of each joint (fix 2).
     pub fn dead_band(&self) -> &[f64] {
         &self.delta_s
+    }
+
+    /// phi's lower bound per joint (fix 1c): phi0, or the floor of
+    /// `plant_gain_min` where that is higher.
+    pub fn phi_low(&self) -> &[f64] {
+        &self.phi_low
     }
 
     /// `x* = phi* h` of the sampled loop (infinite with the cap off).
@@ -543,7 +605,7 @@ impl Controller for PpItsmcRobust {
             let i_r = prev.i_reach + prev.f_reach * dt;
             let mut phi = prev.phi + prev.phi_rate * dt;
             if p.leakage > 0.0 {
-                phi = phi.max(p.phi0[i]);
+                phi = phi.max(self.phi_low[i]);
             }
             phi = phi.min(phi_max);
             let raw = self.surface.value(te.pi1, te.dpi1, i_s);
@@ -576,7 +638,7 @@ impl Controller for PpItsmcRobust {
                 phi,
                 f_surface: f_s,
                 f_reach: self.reaching.integrand(s, &g),
-                phi_rate: grow - p.leakage * (phi - p.phi0[i]),
+                phi_rate: grow - p.leakage * (phi - self.phi_low[i]),
                 offset: c,
                 widen: step.widen,
                 saturated: 0.0,
@@ -702,7 +764,7 @@ impl Controller for PpItsmcRobust {
     fn reset(&mut self) {
         self.has_prev = false;
         self.t_prev = 0.0;
-        for (j, &phi) in self.joints.iter_mut().zip(&self.params.phi0) {
+        for (j, &phi) in self.joints.iter_mut().zip(&self.phi_low) {
             *j = JointState::initial(phi);
         }
         self.last.fill(JointStep::default());

@@ -51,6 +51,15 @@ pub struct PpItsmcRobustParams {
     pub phi_cap: f64,
     /// The measurement delay, in control periods, the limit `x*` is computed for.
     pub cap_delay: usize,
+    /// Fix 1c, a floor on phi from a bound on the model error: the plant's
+    /// inertia is at most 1 / b_min times the model's (b_min, in (0, 1],
+    /// bounds the eigenvalues of `M^-1 M^` from below). phi is kept at or
+    /// above the lower edge of the stable band of the sampled surface loop
+    /// (`super::surface_loop`) for b_min at `design_period`, without delay;
+    /// no stable phi up to the cap is refused [1: the model exact, no floor].
+    pub plant_gain_min: f64,
+    /// The control period, s, the floor of `plant_gain_min` is computed for.
+    pub design_period: f64,
     /// Fix 2, dead band from the sensors: `delta_s,i = max(delta_s,
     /// z sigma_s,i)`, `sigma_s,i = r0 sqrt(Kp^2 sigma_q^2 + sigma_qd^2) /
     /// psi_inf,i`; this is z [0].
@@ -122,6 +131,8 @@ impl Default for PpItsmcRobustParams {
             leakage: 0.02,
             phi_cap: 0.8,
             cap_delay: 0,
+            plant_gain_min: 1.0,
+            design_period: 1e-3,
             dead_band_z: 3.0,
             sensor_sigma_q: 0.0,
             sensor_sigma_qd: 0.0,
@@ -170,6 +181,7 @@ impl PpItsmcRobustParams {
         self.zero_initial_surface = false;
         self.widen_recovery = 0.0;
         self.delay_prediction = 0;
+        self.plant_gain_min = 1.0;
         self
     }
 
@@ -195,6 +207,15 @@ impl PpItsmcRobustParams {
                 &format!("must be <= {}", super::saturation_compensator::MAX_DELAY),
             ));
         }
+        if !(self.plant_gain_min > 0.0 && self.plant_gain_min <= 1.0) {
+            return Err(Error::invalid(
+                "plant_gain_min",
+                self.plant_gain_min,
+                "must be in (0, 1]",
+            ));
+        }
+        rule::positive("design_period", self.design_period)?;
+        rule::finite("design_period", self.design_period)?;
         if self.delay_prediction > super::delay_predictor::MAX_DELAY {
             return Err(Error::invalid(
                 "delay_prediction",

@@ -64,6 +64,13 @@ impl PyPpItsmcRobust {
         Ok(vec_to_py(py, robust(slf.as_super())?.dead_band()))
     }
 
+    /// phi's lower bound per joint (fix 1c): phi0, raised to the floor of
+    /// `plant_gain_min`, (n,).
+    #[getter]
+    fn phi_low<'py>(slf: PyRef<'py, Self>, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        Ok(vec_to_py(py, robust(slf.as_super())?.phi_low()))
+    }
+
     /// The widening so far, per joint: a list of dicts with `peak`,
     /// `last_saturated`, `last_widened` (s, or None), `returned` and
     /// `return_bound` (the stated return time, s after `last_saturated`).

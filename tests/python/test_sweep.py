@@ -657,7 +657,7 @@ _SHIPPED = {
     "sweep_harsh.toml": (1000, {"ITSMC", "PP-ITSMC", "PP-ITSMC-ROBUST"}),
     "sweep_plant_limits.toml": (1000, {"ITSMC", "PP-ITSMC"}),
     "sweep_sensing.toml": (360, {"ITSMC", "PP-ITSMC", "PP-ITSMC-ROBUST"}),
-    "sweep_ablation.toml": (2048, {"PP-ITSMC-ROBUST"}),
+    "sweep_ablation.toml": (2304, {"PP-ITSMC-ROBUST"}),
     "sweep_encoder.toml": (400, {"ITSMC", "PP-ITSMC", "PP-ITSMC-ROBUST"}),
     "sweep_encoder_harsh.toml": (480, {"ITSMC", "PP-ITSMC", "PP-ITSMC-ROBUST"}),
     "sweep_compensator.toml": (1152, {"PP-ITSMC-ROBUST"}),

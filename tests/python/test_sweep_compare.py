@@ -135,8 +135,9 @@ def test_per_imperfection_rows_give_kept_rms_chattering_and_peak(swept):
 
 
 def test_controller_parameters_of_a_sample_reach_the_robust_controller(swept):
-    """`compensator_omega` (and `phi_cap`, the same path) set the controller's
-    keywords; the loop's delay becomes the compensator's."""
+    """`compensator_omega` (and `phi_cap`, `plant_gain_min`, the same path)
+    set the controller's keywords; the loop's delay is the predictor's, and
+    what it does not predict the compensator's."""
     import prescribed as pp
 
     cfg, _, _ = swept
@@ -146,8 +147,8 @@ def test_controller_parameters_of_a_sample_reach_the_robust_controller(swept):
         probe = pp.ClosedLoop(setup.pp, setup.reference, plants.plant_effects(cfg, s), **plants.loop_options(cfg, s))
         kw = plants.robust_options(cfg, s, probe)
         assert kw["widen_recovery"] == s.scalar("compensator_omega")
-        assert kw["compensator_delay"] == int(s.scalar("delay_steps"))
-        assert "phi_cap" not in kw  # not named: the controller's default
+        assert kw["delay_prediction"] == int(s.scalar("delay_steps")) and kw["compensator_delay"] == 0
+        assert "phi_cap" not in kw and "plant_gain_min" not in kw  # not named: the controller's default
 
 
 def test_paired_ablation_table_counts_lost_and_gained_on_the_same_plants(tmp_path):
@@ -168,10 +169,22 @@ def test_paired_ablation_table_counts_lost_and_gained_on_the_same_plants(tmp_pat
         mass_scale = {{ dist = "uniform", low = 1.0, high = 1.9 }}
         payload_mass = {{ dist = "uniform", low = 0.0, high = 5.0 }}
         noise_qd = 1e-4
-        robust_ablation = {{ dist = "grid", values = [0, 2] }}
+        plant_gain_min = 0.28
+        robust_ablation = {{ dist = "grid", values = [0, 8] }}
         torque_limit = {{ dist = "grid", values = [inf, 120.0] }}
     """))
     cfg = load_sweep_config(tmp_path / "a.toml")
+    # The bound reaches the controller: its phi floor is 4.06 with Table I at 1 ms.
+    import prescribed as pp
+
+    setup = plants.Setup(cfg)
+    s0 = draw_sample(cfg, 0)
+    probe = pp.ClosedLoop(setup.pp, setup.reference, plants.plant_effects(cfg, s0), **plants.loop_options(cfg, s0))
+    kw = plants.robust_options(cfg, s0, probe)
+    assert kw["plant_gain_min"] == 0.28
+    assert pp.PpItsmcRobust(setup.arm, **{**setup.pp.params(), **kw}).phi_low == pytest.approx([4.0616] * 3, rel=1e-4)
+    s8 = next(draw_sample(cfg, i) for i in range(cfg.samples) if draw_sample(cfg, i).scalar("robust_ablation") == 8)
+    assert plants.robust_options(cfg, s8, probe)["plant_gain_min"] == 1.0  # code 8: the floor off
     run_sweep(cfg, tmp_path / "out", progress=False, figures=False, report=False)
     compare.write_comparison(tmp_path / "out", tmp_path / "a.toml")
     d = read_summary(tmp_path / "out" / "summary.csv")
@@ -180,17 +193,18 @@ def test_paired_ablation_table_counts_lost_and_gained_on_the_same_plants(tmp_pat
     by = {(int(d["sample"][k]) // 4, d["torque_limit"][k], d["robust_ablation"][k]): k for k in range(len(kept))}
     lost = gained = 0
     for (block, lim, code), k in by.items():
-        if code != 2:
+        if code != 8:
             continue
         b = by[(block, lim, 0.0)]
         assert d["mass_scale"][k] == d["mass_scale"][b] and d["payload_mass"][k] == d["payload_mass"][b]
         lost += int(kept[b] and not kept[k])
         gained += int(kept[k] and not kept[b])
-    row = _row(md, "Ablation", "phi_cap = 0.0")
+    row = _row(md, "Ablation", "plant_gain_min = 1.0")
     assert row[7] == f"{lost} / {gained}"
     assert _row(md, "Ablation", "defaults")[7] == "–"
     need = compare._need({**d, "controller": np.full(len(kept), "pp_itsmc_robust")}, cfg)
     assert np.isfinite(need[np.isfinite(d["torque_limit"])]).all()
-    for code, label in ((0.0, "defaults"), (2.0, "phi_cap = 0.0")):
-        sel = (d["robust_ablation"] == code) & ~kept
+    back = (d["status"] == "ok") & (d["widen_peak_max"] > 0) & np.isfinite(d["widen_return_max"])
+    for code, label in ((0.0, "defaults"), (8.0, "plant_gain_min = 1.0")):
+        sel = (d["robust_ablation"] == code) & ~kept & ~back
         assert _row(md, "Ablation", label)[6] == f"{int((sel & (need > d['torque_limit'])).sum())} of {int(sel.sum())}"

@@ -37,7 +37,8 @@ __all__ = ["comparison_markdown", "write_comparison", "LOOP_PARAMETERS"]
 
 #: The loop imperfections tabulated one at a time (when the sweep varies them).
 LOOP_PARAMETERS = ("noise_q", "noise_qd", "delay_steps", "torque_limit", "control_period",
-                   "encoder_bits", "qd_estimator", "robust_ablation", "compensator_omega", "phi_cap")
+                   "encoder_bits", "qd_estimator", "robust_ablation", "compensator_omega", "phi_cap",
+                   "plant_gain_min")
 
 
 def _frac(k: int, n: int) -> str:
@@ -220,19 +221,19 @@ def _ablation_lines(d: dict[str, np.ndarray], cfg: SweepConfig | None, need: np.
     robust = d["controller"] == "pp_itsmc_robust"
     base = robust & (d["robust_ablation"] == 0)
     lines = ["", "## Ablation (pp_itsmc_robust, one fix changed alone)", "",
-             "Per change: the outcomes; of the runs not kept, how many were predicted infeasible "
-             "(the torque limit below what the true plant needs on the reference; `–`: no "
-             "feasibility data); on a sweep paired over the changes (`[sweep] paired`), against the "
+             "Per change: the outcomes; of the runs neither kept nor back (outside psi otherwise, "
+             "or exits), how many were predicted infeasible (the torque limit below what the true "
+             "plant needs on the reference; `–`: no feasibility data); on a sweep paired over the changes (`[sweep] paired`), against the "
              "defaults on the same plants and noise, the runs the change lost (defaults kept psi, "
              "the change did not) and gained.", "",
              "| change from the defaults | runs | kept psi | widened and back | outside psi otherwise | exits "
-             "| not kept, predicted infeasible | vs defaults: lost / gained | RMS e ss median | chattering median "
+             "| outside or exits, predicted infeasible | vs defaults: lost / gained | RMS e ss median | chattering median "
              "| peak torque median |",
              "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for v in np.unique(d["robust_ablation"]):
         sel = robust & (d["robust_ablation"] == v)
         o = _outcomes(d, sel)
-        bad = sel & ~d["envelope_held"].astype(bool)
+        bad = o["bad_mask"]
         inf = f"{int((bad & infeasible).sum())} of {int(bad.sum())}" if need is not None else "–"
         pr = _pairs(d, cfg, sel, base) if v != 0 else None
         vs = f"{pr[0]} / {pr[1]}" if pr is not None else "–"

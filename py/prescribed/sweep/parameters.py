@@ -149,11 +149,12 @@ PARAMETERS: dict[str, ParamInfo] = {
            "where the controller's q' comes from: 0 measured (with noise_qd), "
            "1 backward difference + 50 Hz low-pass, 2 Levant's differentiator (L = 100 rad/s^2)",
            map_rank=11),
-        _p("robust_ablation", 18, "scalar", True, 0.0, False, 7.0, False, "",
+        _p("robust_ablation", 18, "scalar", True, 0.0, False, 8.0, False, "",
            "pp_itsmc_robust only: 0 its defaults; one fix changed alone: 1 leakage off, "
            "2 phi cap off, 3 dead band from the sensors off, 4 conditional integration on "
            "(anti_windup = true), 5 s(0) = 0 off, 6 saturation compensator off, "
-           "7 delay predictor off (the compensator's chi aligned with the delay instead)",
+           "7 delay predictor off (the compensator's chi aligned with the delay instead), "
+           "8 the phi floor of plant_gain_min off",
            map_rank=12),
         _p("compensator_omega", 19, "scalar", False, 0.0, False, _INF, True, "1/s",
            "pp_itsmc_robust only: the saturation compensator's natural frequency omega "
@@ -163,6 +164,11 @@ PARAMETERS: dict[str, ParamInfo] = {
            "pp_itsmc_robust only: phi is kept below this fraction of the sampled-data limit phi* "
            "(fix 1b; 0: no cap); not named: the controller's default",
            default=None, map_rank=14),
+        _p("plant_gain_min", 21, "scalar", False, 0.0, True, 1.0, False, "",
+           "pp_itsmc_robust only: the designer's bound on the model error, the plant's inertia "
+           "at most 1/b times the model's; phi is kept above the surface loop's floor for it "
+           "(fix 1c; 1: no floor); not named: the controller's default (1)",
+           default=None, map_rank=15),
     )
 }
 

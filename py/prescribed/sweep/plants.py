@@ -171,7 +171,8 @@ QD_ESTIMATORS = ("measured", "difference", "levant")
 
 #: ``robust_ablation`` codes: one fix changed from its default, as PpItsmcRobust
 #: keywords (4 adds conditional integration, off by default; the others
-#: switch a fix off; 7 leaves the delay to the compensator's alignment).
+#: switch a fix off; 7 leaves the delay to the compensator's alignment; 8
+#: drops the phi floor of a plant_gain_min the sweep gives).
 ABLATIONS: tuple[dict[str, Any], ...] = (
     {},
     {"leakage": 0.0},
@@ -181,6 +182,7 @@ ABLATIONS: tuple[dict[str, Any], ...] = (
     {"zero_initial_surface": False},
     {"widen_recovery": 0.0},
     {"delay_prediction": 0},
+    {"plant_gain_min": 1.0},
 )
 
 
@@ -219,6 +221,8 @@ def robust_options(cfg: SweepConfig, s: Sample, loop: ClosedLoop) -> dict[str, A
         kw["widen_recovery"] = s.scalar("compensator_omega")
     if "phi_cap" in s.values:
         kw["phi_cap"] = s.scalar("phi_cap")
+    if "plant_gain_min" in s.values:
+        kw["plant_gain_min"] = s.scalar("plant_gain_min")
     kw.update(ABLATIONS[int(s.scalar("robust_ablation"))])
     if kw["delay_prediction"] == 0:
         kw["compensator_delay"] = age
