@@ -1,13 +1,13 @@
 <!--
-  prescribed sweep "17-bit encoder and q' estimated, with sweep_harsh's noise and delay" (sweep_encoder_harsh.toml), sample 152 of 480, seed 21
-  sampled parameters: mass_scale = 1.8664521888541172, com_shift_1_x = 0.010405778077554155, com_shift_1_y = 0.008275968677099507, com_shift_1_z = 0.0017486531770863128, com_shift_2_x = 0.0020107798770090234, com_shift_2_y = 0.02294435423124519, com_shift_2_z = -0.022930542089505384, com_shift_3_x = -0.006999189233272129, com_shift_3_y = 0.011266434274552041, com_shift_3_z = 0.006543650607288606, payload_mass = 4.655047083410106, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 0.5334113871348343, disturbance_scale = 2.092579275995005, frequency_scale = 1.0759759375090159, noise_q = 1e-06, noise_qd = 0.0, delay_steps = 2.0, torque_limit = inf, control_period = 1.0, encoder_bits = 17.0, qd_estimator = 1.0, robust_ablation = 0.0
+  prescribed sweep 'saturation compensator: omega and conditional integration' (sweep_compensator.toml), sample 1115 of 1152, seed 19
+  sampled parameters: mass_scale = 1.6258111105182589, com_shift_1_x = -0.006319730558507391, com_shift_1_y = 0.013020782804747017, com_shift_1_z = 0.01148883214540444, com_shift_2_x = 0.003293758216913045, com_shift_2_y = 0.007398030954147497, com_shift_2_z = 0.0007311122884517054, com_shift_3_x = -0.0038808458274145353, com_shift_3_y = 0.005277949612451356, com_shift_3_z = -0.007974287604355156, payload_mass = 4.548646334631192, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 1.0902374280870017, disturbance_scale = 2.8747897003868976, frequency_scale = 1.100265024493108, noise_q = 1e-05, noise_qd = 0.0001, delay_steps = 0.0, torque_limit = 200.0, control_period = 1.0, encoder_bits = 0.0, qd_estimator = 0.0, robust_ablation = 0.0, compensator_omega = 40.0, plant_gain_min = 0.28
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
-       friction_scale = 0.5334113871348343
-       disturbance_scale = 2.092579275995005
-       frequency_scale = 1.0759759375090159
+       friction_scale = 1.0902374280870017
+       disturbance_scale = 2.8747897003868976
+       frequency_scale = 1.100265024493108
        
        [friction_model]
        coulomb = [0.01, 0.01, 0.01]
@@ -18,8 +18,8 @@
        frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
        state_gain = [3.0, 2.0, 3.0]
        state_exponent = 0.8
-  loop (not in this file): noise_q = 1e-06, noise_qd = 0.0, delay_steps = 2, control_period = 1, seed = 575082970721459, encoder_counts = 131072, qd_estimator = 'difference'
-  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 152
+  loop (not in this file): noise_q = 1e-05, noise_qd = 0.0001, delay_steps = 0, control_period = 1, seed = 2687461866747746, torque_limit = 200.0
+  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 1115
 -->
 <mujoco model="arm3dof">
   <compiler angle="radian" inertiafromgeom="false" autolimits="false" />
@@ -43,16 +43,16 @@
   <worldbody>
     <geom name="base_plate" size="0.14 0.01" pos="0 0 0.01" type="cylinder" material="base_mat" />
     <body name="link1">
-      <inertial pos="0.010405778077554155 0.008275968677099507 0.2267486531770863" mass="37.32904377708235" diaginertia="0.6896540837815963 0.6896540837815963 0.1194529400866635" />
+      <inertial pos="-0.006319730558507391 0.013020782804747017 0.23648883214540445" mass="32.51622221036518" diaginertia="0.6007372053364967 0.6007372053364967 0.10405191107316857" />
       <joint name="joint1" />
       <geom name="link1_geom" size="0.08 0.225" pos="0 0 0.225" quat="0 1 0 0" type="cylinder" material="link1_mat" />
       <body name="link2" pos="0 0 0.45">
-        <inertial pos="0.30201077987700903 0.02294435423124519 -0.022930542089505384" mass="27.996782832811757" diaginertia="0.034995978541014695 0.85740147425486 0.85740147425486" />
+        <inertial pos="0.303293758216913 0.007398030954147497 0.0007311122884517054" mass="24.387166657773882" diaginertia="0.030483958322217352 0.7468569788943251 0.7468569788943251" />
         <joint name="joint2" axis="0 -1 0" />
         <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
         <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
         <body name="link3" pos="0.6 0 0">
-          <inertial pos="0.35428391947978005 0.009017431213077501 0.005237408553202958" mass="23.31956897195128" fullinertia="0.015564080453234005 0.9187127914108147 0.9190261809317994 0.01288677199536055 0.007484757940132192 -0.00027467998727956144" />
+          <inertial pos="0.36255173020159054 0.004124116477783937 -0.0062309975127699075" mass="20.80675743981378" fullinertia="0.013331510794102264 0.8226846284735768 0.8225576262320673 0.005700545548605286 -0.008612774475729055 0.00014959083578476777" />
           <joint name="joint3" axis="0 -1 0" />
           <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
           <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />

@@ -1,13 +1,13 @@
 <!--
-  prescribed sweep "phi cap: delay against estimated q'" (sweep_phi_cap.toml), sample 328 of 720, seed 23
-  sampled parameters: mass_scale = 1.5279368722175055, com_shift_1_x = 0.0007933433072908301, com_shift_1_y = -0.007710985139838061, com_shift_1_z = 0.006348811965946443, com_shift_2_x = 0.0026393209821982096, com_shift_2_y = -0.013931310107241303, com_shift_2_z = -0.016383955640821842, com_shift_3_x = 0.0012710882261739603, com_shift_3_y = -0.015995652967490854, com_shift_3_z = 0.005280662210895533, payload_mass = 4.312500970809507, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 0.6837213867259287, disturbance_scale = 1.9109473376195523, frequency_scale = 1.5897112527712145, noise_q = 0.0, noise_qd = 0.0, delay_steps = 2.0, torque_limit = inf, control_period = 1.0, encoder_bits = 0.0, qd_estimator = 1.0, robust_ablation = 0.0, phi_cap = 0.6
+  prescribed sweep "phi cap: delay against estimated q'" (sweep_phi_cap.toml), sample 333 of 720, seed 23
+  sampled parameters: mass_scale = 1.658010539191612, com_shift_1_x = 0.0005427516244420285, com_shift_1_y = 0.00026130946943587536, com_shift_1_z = -0.003851690988841228, com_shift_2_x = 0.0018296716902398609, com_shift_2_y = -0.004295175211240737, com_shift_2_z = 8.669662548129829e-05, com_shift_3_x = 0.010190693623393417, com_shift_3_y = -6.385206213969294e-05, com_shift_3_z = -0.013277088461283644, payload_mass = 0.5538186581648302, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 0.6072961112451938, disturbance_scale = 1.8981801099358677, frequency_scale = 0.769881540772735, noise_q = 0.0, noise_qd = 0.0, delay_steps = 2.0, torque_limit = inf, control_period = 1.0, encoder_bits = 17.0, qd_estimator = 1.0, robust_ablation = 0.0, phi_cap = 0.4, plant_gain_min = 0.28
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
-       friction_scale = 0.6837213867259287
-       disturbance_scale = 1.9109473376195523
-       frequency_scale = 1.5897112527712145
+       friction_scale = 0.6072961112451938
+       disturbance_scale = 1.8981801099358677
+       frequency_scale = 0.769881540772735
        
        [friction_model]
        coulomb = [0.01, 0.01, 0.01]
@@ -18,8 +18,8 @@
        frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
        state_gain = [3.0, 2.0, 3.0]
        state_exponent = 0.8
-  loop (not in this file): noise_q = 0.0, noise_qd = 0.0, delay_steps = 2, control_period = 1, seed = 4316957471614509, qd_estimator = 'difference'
-  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 328
+  loop (not in this file): noise_q = 0.0, noise_qd = 0.0, delay_steps = 2, control_period = 1, seed = 107406153170954, encoder_counts = 131072, qd_estimator = 'difference'
+  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 333
 -->
 <mujoco model="arm3dof">
   <compiler angle="radian" inertiafromgeom="false" autolimits="false" />
@@ -43,16 +43,16 @@
   <worldbody>
     <geom name="base_plate" size="0.14 0.01" pos="0 0 0.01" type="cylinder" material="base_mat" />
     <body name="link1">
-      <inertial pos="0.0007933433072908301 -0.007710985139838061 0.23134881196594645" mass="30.55873744435011" diaginertia="0.5645726742843683 0.5645726742843683 0.09778795982192036" />
+      <inertial pos="0.0005427516244420285 0.00026130946943587536 0.22114830901115878" mass="33.16021078383224" diaginertia="0.6126348942313006 0.6126348942313006 0.10611267450826317" />
       <joint name="joint1" />
       <geom name="link1_geom" size="0.08 0.225" pos="0 0 0.225" quat="0 1 0 0" type="cylinder" material="link1_mat" />
       <body name="link2" pos="0 0 0.45">
-        <inertial pos="0.3026393209821982 -0.013931310107241303 -0.016383955640821842" mass="22.919053083262583" diaginertia="0.028648816354078226 0.7018960006749165 0.7018960006749165" />
+        <inertial pos="0.30182967169023983 -0.004295175211240737 8.669662548129829e-05" mass="24.87015808787418" diaginertia="0.031087697609842722 0.7616485914411467 0.7616485914411467" />
         <joint name="joint2" axis="0 -1 0" />
         <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
         <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
         <body name="link3" pos="0.6 0 0">
-          <inertial pos="0.36702636029675095 -0.012474739954490516 0.004118299390610007" mass="19.591869692984563" fullinertia="0.013177803828847246 0.7647192477013298 0.7654859856340125 -0.016070817298871644 0.005305476292892463 0.00028408551788455767" />
+          <inertial pos="0.31955818006211234 -6.178817629124977e-05 -0.012847934036735516" mass="17.13392405008095" fullinertia="0.013358558633492083 0.5491410932757841 0.5490466233257892 -9.917113586445403e-06 -0.0020621165543529417 -4.54334596821843e-07" />
           <joint name="joint3" axis="0 -1 0" />
           <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
           <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />

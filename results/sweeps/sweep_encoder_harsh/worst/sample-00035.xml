@@ -1,13 +1,13 @@
 <!--
-  prescribed sweep "17-bit encoder and q' estimated, with sweep_harsh's noise and delay" (sweep_encoder_harsh.toml), sample 62 of 480, seed 21
-  sampled parameters: mass_scale = 1.8493485057744616, com_shift_1_x = 0.006837018942163404, com_shift_1_y = 0.004553359157393023, com_shift_1_z = 0.006695113658810843, com_shift_2_x = 0.007235354909306156, com_shift_2_y = 0.0038172883577865064, com_shift_2_z = -0.00045845741950737275, com_shift_3_x = 0.00314329011340826, com_shift_3_y = 0.0050306097414907795, com_shift_3_z = 0.0024051036744585723, payload_mass = 4.482050172168145, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 0.7084830628912737, disturbance_scale = 2.9848668332285087, frequency_scale = 0.7042870694687515, noise_q = 0.0, noise_qd = 0.0, delay_steps = 2.0, torque_limit = inf, control_period = 1.0, encoder_bits = 17.0, qd_estimator = 1.0, robust_ablation = 0.0
+  prescribed sweep "17-bit encoder and q' estimated, with sweep_harsh's noise and delay" (sweep_encoder_harsh.toml), sample 35 of 480, seed 21
+  sampled parameters: mass_scale = 1.9551922337199206, com_shift_1_x = -0.0039899692084848885, com_shift_1_y = 0.003982227925960308, com_shift_1_z = 0.006389849081811603, com_shift_2_x = -0.007672131183907296, com_shift_2_y = -0.0005375948730715367, com_shift_2_z = -0.004129385606101461, com_shift_3_x = 0.002302572498969004, com_shift_3_y = 0.0012250978644270311, com_shift_3_z = -0.017091548325645797, payload_mass = 4.47212251157613, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 1.9013123510794792, disturbance_scale = 2.715280156946082, frequency_scale = 1.5173145873135794, noise_q = 1e-05, noise_qd = 0.0, delay_steps = 2.0, torque_limit = inf, control_period = 1.0, encoder_bits = 17.0, qd_estimator = 1.0, robust_ablation = 0.0, plant_gain_min = 0.28
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
-       friction_scale = 0.7084830628912737
-       disturbance_scale = 2.9848668332285087
-       frequency_scale = 0.7042870694687515
+       friction_scale = 1.9013123510794792
+       disturbance_scale = 2.715280156946082
+       frequency_scale = 1.5173145873135794
        
        [friction_model]
        coulomb = [0.01, 0.01, 0.01]
@@ -18,8 +18,8 @@
        frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
        state_gain = [3.0, 2.0, 3.0]
        state_exponent = 0.8
-  loop (not in this file): noise_q = 0.0, noise_qd = 0.0, delay_steps = 2, control_period = 1, seed = 71295679127908, encoder_counts = 131072, qd_estimator = 'difference'
-  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 62
+  loop (not in this file): noise_q = 1e-05, noise_qd = 0.0, delay_steps = 2, control_period = 1, seed = 1225312388187692, encoder_counts = 131072, qd_estimator = 'difference'
+  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 35
 -->
 <mujoco model="arm3dof">
   <compiler angle="radian" inertiafromgeom="false" autolimits="false" />
@@ -43,16 +43,16 @@
   <worldbody>
     <geom name="base_plate" size="0.14 0.01" pos="0 0 0.01" type="cylinder" material="base_mat" />
     <body name="link1">
-      <inertial pos="0.006837018942163404 0.004553359157393023 0.23169511365881085" mass="36.986970115489235" diaginertia="0.6833342728836636 0.6833342728836636 0.11835830436956554" />
+      <inertial pos="-0.0039899692084848885 0.003982227925960308 0.23138984908181162" mass="39.10384467439841" diaginertia="0.7224435303595106 0.7224435303595106 0.12513230295807493" />
       <joint name="joint1" />
       <geom name="link1_geom" size="0.08 0.225" pos="0 0 0.225" quat="0 1 0 0" type="cylinder" material="link1_mat" />
       <body name="link2" pos="0 0 0.45">
-        <inertial pos="0.30723535490930615 0.0038172883577865064 -0.00045845741950737275" mass="27.740227586616925" diaginertia="0.03467528448327115 0.8495444698401433 0.8495444698401433" />
+        <inertial pos="0.2923278688160927 -0.0005375948730715367 -0.004129385606101461" mass="29.32788350579881" diaginertia="0.03665985438224851 0.8981664323650884 0.8981664323650884" />
         <joint name="joint2" axis="0 -1 0" />
         <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
         <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
         <body name="link3" pos="0.6 0 0">
-          <inertial pos="0.3610538743214402 0.004049242168011835 0.0019359178543974737" mass="22.97553522991276" fullinertia="0.01490695691057712 0.8801470069022159 0.8802174381700736 0.005387624688338836 0.0025757903316681293 -4.3650001845933444e-05" />
+          <inertial pos="0.35771952562014714 0.0009970435225010396 -0.01390992347829174" mass="24.024044848775333" fullinertia="0.01671021238813533 0.9179991844168762 0.9169414350781516 0.0013274032922831582 -0.018518828720911727 7.620951819477968e-05" />
           <joint name="joint3" axis="0 -1 0" />
           <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
           <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />

@@ -1,13 +1,13 @@
 <!--
-  prescribed sweep 'ablation of pp_itsmc_robust' (sweep_ablation.toml), sample 1066 of 2048, seed 13
-  sampled parameters: mass_scale = 1.8650329345897598, com_shift_1_x = 0.010450201174384555, com_shift_1_y = 0.01070093447787472, com_shift_1_z = -0.0123022762369108, com_shift_2_x = -0.011091527342004739, com_shift_2_y = 0.014310281925653631, com_shift_2_z = -0.01049548681755887, com_shift_3_x = 0.01292268536141886, com_shift_3_y = 0.012162183394077531, com_shift_3_z = -0.0004865434657131681, payload_mass = 4.817677393951053, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 0.9733402319690848, disturbance_scale = 0.6338622282078538, frequency_scale = 0.7628460655005175, noise_q = 0.0, noise_qd = 0.0001, delay_steps = 0.0, torque_limit = 200.0, control_period = 1.0, encoder_bits = 0.0, qd_estimator = 0.0, robust_ablation = 2.0
+  prescribed sweep "17-bit encoder, q' estimated, 1 ms" (sweep_encoder.toml), sample 251 of 400, seed 17
+  sampled parameters: mass_scale = 1.6430042891325438, com_shift_1_x = -0.020804254990510907, com_shift_1_y = -0.0013209828989695362, com_shift_1_z = 0.00042785020611301475, com_shift_2_x = 0.0059506340905229865, com_shift_2_y = -0.00039564634730868256, com_shift_2_z = -0.012270099090992559, com_shift_3_x = -0.006557531363445877, com_shift_3_y = -0.006088743094492122, com_shift_3_z = -0.0016727893242593534, payload_mass = 3.301150404787763, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 0.857817274112905, disturbance_scale = 2.811322210750693, frequency_scale = 0.9405711532937059, noise_q = 0.0, noise_qd = 0.0, delay_steps = 0.0, torque_limit = inf, control_period = 1.0, encoder_bits = 17.0, qd_estimator = 2.0, robust_ablation = 0.0, plant_gain_min = 0.28
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
-       friction_scale = 0.9733402319690848
-       disturbance_scale = 0.6338622282078538
-       frequency_scale = 0.7628460655005175
+       friction_scale = 0.857817274112905
+       disturbance_scale = 2.811322210750693
+       frequency_scale = 0.9405711532937059
        
        [friction_model]
        coulomb = [0.01, 0.01, 0.01]
@@ -18,15 +18,15 @@
        frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
        state_gain = [3.0, 2.0, 3.0]
        state_exponent = 0.8
-  loop (not in this file): noise_q = 0.0, noise_qd = 0.0001, delay_steps = 0, control_period = 1, seed = 2469811889139853, torque_limit = 200.0
-  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 1066
+  loop (not in this file): noise_q = 0.0, noise_qd = 0.0, delay_steps = 0, control_period = 1, seed = 2128542457993699, encoder_counts = 131072, qd_estimator = 'levant'
+  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 251
 -->
 <mujoco model="arm3dof">
   <compiler angle="radian" inertiafromgeom="false" autolimits="false" />
   <option timestep="0.001">
     <flag contact="disable" autoreset="disable" />
   </option>
-  <size nuserdata="353" nkey="1" />
+  <size nuserdata="329" nkey="1" />
   <default>
     <joint limited="false" />
     <geom contype="0" conaffinity="0" group="1" density="0" />
@@ -43,16 +43,16 @@
   <worldbody>
     <geom name="base_plate" size="0.14 0.01" pos="0 0 0.01" type="cylinder" material="base_mat" />
     <body name="link1">
-      <inertial pos="0.010450201174384555 0.01070093447787472 0.2126977237630892" mass="37.3006586917952" diaginertia="0.6891296693309162 0.6891296693309162 0.11936210781374464" />
+      <inertial pos="-0.020804254990510907 -0.0013209828989695362 0.22542785020611303" mass="32.86008578265088" diaginertia="0.6070900848344749 0.6070900848344749 0.1051522745044828" />
       <joint name="joint1" />
       <geom name="link1_geom" size="0.08 0.225" pos="0 0 0.225" quat="0 1 0 0" type="cylinder" material="link1_mat" />
       <body name="link2" pos="0 0 0.45">
-        <inertial pos="0.28890847265799524 0.014310281925653631 -0.01049548681755887" mass="27.975494018846398" diaginertia="0.034969367523558 0.8567495043271709 0.8567495043271709" />
+        <inertial pos="0.305950634090523 -0.00039564634730868256 -0.012270099090992559" mass="24.645064336988156" diaginertia="0.030806330421235196 0.7547550953202623 0.7547550953202623" />
         <joint name="joint2" axis="0 -1 0" />
         <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
         <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
         <body name="link3" pos="0.6 0 0">
-          <inertial pos="0.3718559345453836 0.009665444891815105 -0.00038666240287195104" mass="23.468006739848654" fullinertia="0.015487501830332338 0.882504630293883 0.8830700559668401 0.013367753823468708 -0.0005347718467424269 2.2655894222290558e-05" />
+          <inertial pos="0.3447314354802638 -0.00507005879955945 -0.0013929213470908765" mass="19.7311932961132" fullinertia="0.013253633660130637 0.7578108733541997 0.7579050889181075 -0.005130861574782735 -0.0014096259824647782 -2.7997519514121836e-05" />
           <joint name="joint3" axis="0 -1 0" />
           <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
           <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />
