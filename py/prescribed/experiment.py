@@ -123,7 +123,10 @@ class Experiment:
         nominal_path = resolve_relative(str(nominal), base) if nominal else None
         armature = model.get("armature")
         joints = model.get("joints")
-        spec_model = arm_spec(Path(mjcf_path), armature).compile()
+        try:
+            spec_model = arm_spec(Path(mjcf_path), armature, joints).compile()
+        except PlantError as exc:
+            raise ExperimentError(f"{_at(path, 'model.joints' if joints is not None else 'model')}: {exc}") from exc
         if ee is not None and not _names_frame(spec_model, str(ee)):
             raise ExperimentError(
                 f"{_at(path, 'model.end_effector')}: end_effector = {ee!r}: {display_path(mjcf_path)} "
@@ -144,7 +147,7 @@ class Experiment:
             cfg = cfg.with_duration(float(duration), arm.dof)
         limits = None
         if cfg.needs_model_limits:
-            limits = cls._file_limits(mjcf_path, ee, armature, arm.dof)
+            limits = cls._file_limits(mjcf_path, ee, armature, joints)
             try:
                 cfg = cfg.with_model_limits([float(x) for x in limits])
             except ValueError as exc:
@@ -156,8 +159,8 @@ class Experiment:
         return exp
 
     @staticmethod
-    def _file_limits(path: Path, ee: Optional[str], armature: Optional[float], dof: int) -> np.ndarray:
-        plant = MujocoPlant.build(None, path, end_effector=ee, armature=armature)
+    def _file_limits(path: Path, ee: Optional[str], armature: Optional[float], joints: Any) -> np.ndarray:
+        plant = MujocoPlant.build(None, path, end_effector=ee, armature=armature, joints=joints)
         return plant.torque_limit
 
     # ----- what a run is built of ----------------------------------------
@@ -187,6 +190,12 @@ class Experiment:
         a = self.cfg_dict["model"].get("armature")
         return None if a is None else float(a)
 
+    @property
+    def joints(self) -> Optional[list[str]]:
+        """``[model] joints``: the arm's hinges (every other joint locked), if given."""
+        j = self.cfg_dict["model"].get("joints")
+        return None if j is None else [str(x) for x in j]
+
     def plant(self, params: Optional[mjcf.PlantParams] = None, *, kinematics: str = "warn") -> MujocoPlant:
         """The plant: the MJCF through :meth:`MujocoPlant.build` (``[model]``
         armature, a site ``end_effector``, the actuators as unlimited torque
@@ -199,7 +208,7 @@ class Experiment:
         nud = userdata_size(self.arm.dof, int(self.cfg_dict["loop"]["delay_steps"]))
         return MujocoPlant.build(params, self.mjcf_path, timestep=self.dt, nuserdata=nud,
                                  end_effector=self.end_effector, armature=self.armature,
-                                 nominal=self.arm, kinematics=kinematics)
+                                 joints=self.joints, nominal=self.arm, kinematics=kinematics)
 
     def reference(self) -> Any:
         """The ``[reference]``, tabulated on the run's time grid."""

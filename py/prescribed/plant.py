@@ -32,6 +32,7 @@ import numpy as np
 
 from . import mjcf
 from .actuators import MotorReport, is_torque_motor, torque_motors
+from .lock import LockError, LockReport, lock_joints
 
 __all__ = [
     "PlantError",
@@ -83,17 +84,36 @@ def _add_end_effector_site(spec: mujoco.MjSpec, end_effector: str) -> None:
     new.group = 5  # not drawn by default
 
 
-def arm_spec(path: Optional[str | Path] = None, armature: Optional[float] = None) -> mujoco.MjSpec:
-    """The arm's MJCF as an MjSpec, with ``armature`` (kg m^2, the experiment's
+def arm_spec(
+    path: Optional[str | Path] = None,
+    armature: Optional[float] = None,
+    joints: Optional[Sequence[str]] = None,
+) -> mujoco.MjSpec:
+    """The arm's MJCF as an MjSpec: with ``joints`` (the experiment's
+    ``[model] joints``) every other joint locked (:func:`prescribed.lock.lock_joints`:
+    a gripper's fingers welded at ``qpos0``, with their tendons, actuators,
+    equalities and sensors), and ``armature`` (kg m^2, the experiment's
     ``[model] armature``: the motors' rotor inertia, which the controller
     knows) added to every hinge's armature.
 
     The one starting point of both the controllers' nominal model
     (:meth:`prescribed.Arm.from_mjcf` of its compiled copy, in
     :meth:`prescribed.Experiment.load`) and the plant
-    (:meth:`MujocoPlant.build`), so both see the same armature.
+    (:meth:`MujocoPlant.build`), so both see the same arm.
     """
+    return _arm_spec(path, armature, joints)[0]
+
+
+def _arm_spec(
+    path: Optional[str | Path], armature: Optional[float], joints: Optional[Sequence[str]]
+) -> tuple[mujoco.MjSpec, Optional[LockReport]]:
     spec = mjcf.load_spec(path)
+    locked = None
+    if joints is not None:
+        try:
+            locked = lock_joints(spec, joints)
+        except LockError as exc:
+            raise PlantError(f"{path or mjcf.DEFAULT_MJCF}: {exc}") from exc
     if armature is not None:
         a = float(armature)
         if not (np.isfinite(a) and a >= 0.0):
@@ -101,7 +121,7 @@ def arm_spec(path: Optional[str | Path] = None, armature: Optional[float] = None
         for j in spec.joints:
             if j.type == mujoco.mjtJoint.mjJNT_HINGE:
                 j.armature = j.armature + a
-    return spec
+    return spec, locked
 
 
 def _build(
@@ -112,8 +132,9 @@ def _build(
     nuserdata: Optional[int],
     end_effector: Optional[str],
     armature: Optional[float] = None,
-) -> tuple[mujoco.MjModel, Optional[MotorReport], mujoco.MjSpec]:
-    spec = arm_spec(path, armature)
+    joints: Optional[Sequence[str]] = None,
+) -> tuple[mujoco.MjModel, Optional[MotorReport], mujoco.MjSpec, Optional[LockReport]]:
+    spec, locked = _arm_spec(path, armature, joints)
     if end_effector is not None:
         _add_end_effector_site(spec, end_effector)
     report = None
@@ -144,7 +165,7 @@ def _build(
     if nuserdata is not None:
         spec.nuserdata = int(nuserdata)
     try:
-        return spec.compile(), report, spec
+        return spec.compile(), report, spec, locked
     except Exception as exc:  # MuJoCo raises ValueError with its own message
         raise PlantError(f"{path or mjcf.DEFAULT_MJCF}: {exc}") from exc
 
@@ -157,6 +178,7 @@ def build_plant_model(
     nuserdata: Optional[int] = None,
     end_effector: Optional[str] = None,
     armature: Optional[float] = None,
+    joints: Optional[Sequence[str]] = None,
 ) -> mujoco.MjModel:
     """Compile the plant: MJCF -> MjSpec -> motors -> parameters applied -> MjModel.
 
@@ -166,10 +188,10 @@ def build_plant_model(
     (:func:`prescribed.actuators.torque_motors`; :meth:`MujocoPlant.build`
     keeps the report and the torque limits). ``end_effector`` names a body
     (or site) that gets a site ``end_effector`` at its origin. ``armature``
-    is added to every hinge first (:func:`arm_spec`); ``params`` then
-    perturb that arm.
+    is added to every hinge and every joint not in ``joints`` locked first
+    (:func:`arm_spec`); ``params`` then perturb that arm.
     """
-    return _build(params, path, timestep, integrator, nuserdata, end_effector, armature)[0]
+    return _build(params, path, timestep, integrator, nuserdata, end_effector, armature, joints)[0]
 
 
 def warnings_raised(d: mujoco.MjData) -> list[str]:
@@ -191,6 +213,9 @@ class MujocoPlant:
     #: The MjSpec the model was compiled from (by :meth:`build`; what
     #: ``--write-mjcf`` writes, :func:`prescribed.mjcf.to_xml`).
     spec: Optional[mujoco.MjSpec] = None
+    #: The file's joints that were locked, and what hung on them
+    #: (:func:`prescribed.lock.lock_joints`; None: ``joints`` not given).
+    locked: Optional[LockReport] = None
     data: mujoco.MjData = field(init=False)
     site_id: int = field(init=False)
 
@@ -233,6 +258,7 @@ class MujocoPlant:
         nominal: Optional[Any] = None,
         kinematics: str = "error",
         armature: Optional[float] = None,
+        joints: Optional[Sequence[str]] = None,
     ) -> "MujocoPlant":
         """Compile through MjSpec (see :func:`build_plant_model`) and wrap.
 
@@ -240,8 +266,10 @@ class MujocoPlant:
         checked against the plant's (:func:`check_kinematics`, policy
         ``kinematics``: "error", "warn" or "ignore").
         """
-        model, report, spec = _build(params, path, timestep, integrator, nuserdata, end_effector, armature)
-        plant = cls(model, report, spec)
+        model, report, spec, locked = _build(
+            params, path, timestep, integrator, nuserdata, end_effector, armature, joints
+        )
+        plant = cls(model, report, spec, locked)
         if nominal is not None:
             check_kinematics(nominal, model, policy=kinematics)
         return plant

@@ -1,12 +1,14 @@
 """Robot files as their makers publish them: MuJoCo Menagerie (issue #20, point 4).
 
 Three Menagerie arm files, meshes stripped (``tests/data/menagerie/``, where
-they came from in its README), one per limit convention and servo kind:
+they came from in its README), covering each limit convention and servo kind:
 
 - Franka FR3: joint ``actuatorfrcrange`` (87 and 12 N m), ``position``
   servos, joint damping, friction loss and armature;
-- UR5e: actuator ``forcerange`` (150 and 28 N m), ``general`` servos with
-  ``biastype="affine"``;
+- Franka Panda with its hand: actuator ``forcerange`` (87 and 12 N m),
+  ``general`` servos with ``biastype="affine"``, and a gripper (two slide
+  joints, a tendon, an equality and a tendon actuator) that ``[model]
+  joints`` locks;
 - Kinova Gen3: actuator ``forcerange`` (105 and 52 N m), ``position`` servos.
 
 For each: the nominal model of ``Arm.from_mjcf`` against MuJoCo's (``M(q)``
@@ -22,6 +24,7 @@ step. Also: which of the file's joint effects the nominal model knows
 
 from __future__ import annotations
 
+import json
 import math
 from pathlib import Path
 from typing import Any
@@ -38,13 +41,16 @@ from prescribed.plant import MujocoPlant, PlantError
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "menagerie"
 
-#: name -> (tool site, dof, the file's torque limits per joint (N m), where they come from)
+#: name -> (end effector (a tool site, or a body), dof, the file's torque limits
+#: per joint (N m), where they come from)
 FILES: dict[str, tuple[str, int, list[float], str]] = {
     "fr3": ("attachment_site", 7, [87.0] * 4 + [12.0] * 3, "joint actuatorfrcrange"),
-    "ur5e": ("attachment_site", 6, [150.0] * 3 + [28.0] * 3, "actuator forcerange"),
+    "panda": ("hand", 7, [87.0] * 4 + [12.0] * 3, "actuator forcerange"),
     "gen3": ("pinch_site", 7, [105.0] * 4 + [52.0] * 3, "actuator forcerange"),
 }
 NAMES = sorted(FILES)
+#: The arm's hinges of a file with more joints (``[model] joints``); the others are locked.
+JOINTS: dict[str, list[str]] = {"panda": [f"joint{i}" for i in range(1, 8)]}
 
 
 def _path(name: str) -> Path:
@@ -57,14 +63,18 @@ def _path(name: str) -> Path:
 @pytest.mark.parametrize("name", NAMES)
 def test_the_file_is_as_published_without_meshes(name: str) -> None:
     m = mujoco.MjModel.from_xml_path(str(_path(name)))
-    site, dof, _, _ = FILES[name]
+    ee, dof, _, _ = FILES[name]
     assert m.nmesh == 0 and m.ntex == 0
-    assert m.nq == m.nv == m.nu == dof
-    assert mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, site) >= 0
+    if name in JOINTS:  # an arm with a gripper: more joints and actuators than the arm's
+        assert m.njnt > dof and m.nu > dof and m.ntendon > 0 and m.neq > 0
+    else:
+        assert m.nq == m.nv == m.nu == dof
+    assert (mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, ee) >= 0
+            or mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, ee) >= 0)
     assert mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_KEY, "home") >= 0
     # every moving body carries its own <inertial>: the dynamics do not hang on geoms
     moving = [b for b in range(1, m.nbody) if m.body_jntnum[b] > 0]
-    assert len(moving) == dof and np.all(m.body_mass[moving] > 0)
+    assert len(moving) == m.njnt and np.all(m.body_mass[moving] > 0)
     assert m.ngeom == _path(name).read_text().split("<worldbody>")[1].count("<geom ")
 
 
@@ -92,25 +102,33 @@ def test_the_files_cover_every_limit_convention_and_servo_kind() -> None:
 
 @pytest.mark.parametrize("name", NAMES)
 def test_from_mjcf_dynamics_match_mujoco_at_random_states(name: str) -> None:
-    site, dof, _, _ = FILES[name]
+    """Against the file as published, compiled by MuJoCo with nothing locked:
+    a gripper's joints sit at ``qpos0`` and rest, where the arm's block of
+    ``M(q)`` and of the bias is what a locked gripper gives."""
+    ee, dof, _, _ = FILES[name]
     m = mujoco.MjModel.from_xml_path(str(_path(name)))
     d = mujoco.MjData(m)
-    arm = Arm.from_mjcf(_path(name), end_effector=site)
+    arm = Arm.from_mjcf(_path(name), end_effector=ee, joints=JOINTS.get(name))
     assert arm.dof == dof
+    jid = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j) for j in JOINTS.get(name, [])] or list(range(dof))
+    qa, va = m.jnt_qposadr[jid], m.jnt_dofadr[jid]
     rng = np.random.default_rng(20)
-    s = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, site)
+    s = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, ee)
     full = np.zeros((m.nv, m.nv))
     for _ in range(25):
         q = rng.uniform(-math.pi, math.pi, dof)
         qd = rng.uniform(-2.0, 2.0, dof)
-        d.qpos[:], d.qvel[:] = q, qd
+        d.qpos[:], d.qvel[:] = m.qpos0, 0.0
+        d.qpos[qa], d.qvel[va] = q, qd
         mujoco.mj_forward(m, d)
         mujoco.mj_fullM(m, d, full)
+        full_arm, bias_arm = full[np.ix_(va, va)], d.qfrc_bias[va]
         M = arm.mass_matrix(q)
         b = arm.bias(q, qd)
-        np.testing.assert_allclose(M, full, rtol=0, atol=1e-10 * (1 + np.abs(full).max()))
-        np.testing.assert_allclose(b, d.qfrc_bias, rtol=0, atol=1e-10 * (1 + np.abs(d.qfrc_bias).max()))
-        np.testing.assert_allclose(arm.end_effector(q), d.site_xpos[s], rtol=0, atol=1e-10)
+        np.testing.assert_allclose(M, full_arm, rtol=0, atol=1e-10 * (1 + np.abs(full_arm).max()))
+        np.testing.assert_allclose(b, bias_arm, rtol=0, atol=1e-10 * (1 + np.abs(bias_arm).max()))
+        tip = d.site_xpos[s] if s >= 0 else d.xpos[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, ee)]
+        np.testing.assert_allclose(arm.end_effector(q), tip, rtol=0, atol=1e-10)
 
 
 def test_the_nominal_model_does_not_know_damping_or_friction_loss() -> None:
@@ -153,13 +171,15 @@ def test_the_nominal_model_does_not_know_damping_or_friction_loss() -> None:
 @pytest.mark.parametrize("name", NAMES)
 def test_the_file_torque_limits_are_read(name: str) -> None:
     site, dof, limits, source = FILES[name]
-    plant = MujocoPlant.build(path=_path(name), end_effector=site)
+    plant = MujocoPlant.build(path=_path(name), end_effector=site, joints=JOINTS.get(name))
     np.testing.assert_array_equal(plant.torque_limit, limits)
     assert plant.motors is not None
     assert plant.motors.limit_source == (source,) * dof
     m0 = mujoco.MjModel.from_xml_path(str(_path(name)))
     names = tuple(mujoco.mj_id2name(m0, mujoco.mjtObj.mjOBJ_ACTUATOR, a) for a in range(m0.nu))
-    assert plant.motors.replaced == names  # every servo replaced, none read as a torque motor
+    locked = plant.locked.actuators if plant.locked is not None else ()
+    # every servo of the arm replaced, none read as a torque motor
+    assert plant.motors.replaced == tuple(a for a in names if a not in locked)
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -167,7 +187,7 @@ def test_no_limit_is_left_for_mujoco_to_apply_silently(name: str) -> None:
     site, dof, limits, _ = FILES[name]
     m0 = mujoco.MjModel.from_xml_path(str(_path(name)))
     assert m0.jnt_actfrclimited.any() or m0.actuator_forcelimited.any()  # the file had them
-    plant = MujocoPlant.build(path=_path(name), end_effector=site)
+    plant = MujocoPlant.build(path=_path(name), end_effector=site, joints=JOINTS.get(name))
     m = plant.model
     assert not m.jnt_actfrclimited.any()
     assert not m.actuator_forcelimited.any()
@@ -260,7 +280,9 @@ def _experiment(tmp_path: Path, name: str, reference: str, duration: float = 0.4
         "qd0 = 0.0\n\n"
         "[model]\n"
         f'mjcf = "{_path(name)}"\n'
-        f'end_effector = "{site}"\n\n'
+        f'end_effector = "{site}"\n'
+        + (f"joints = {json.dumps(JOINTS[name])}\n" if name in JOINTS else "")
+        + "\n"
         "[plant]\nfriction = false\ndisturbance = false\n\n"
         + reference
         + '\n[loop]\ntorque_limit = "model"\n'
@@ -275,10 +297,12 @@ def test_a_keyframe_name_stands_for_its_qpos(tmp_path: Path, name: str) -> None:
     _, dof, limits, _ = FILES[name]
     exp = Experiment.load(_experiment(tmp_path, name, _sines(dof)))
     m = mujoco.MjModel.from_xml_path(str(_path(name)))
-    np.testing.assert_array_equal(exp.cfg_dict["reference"]["offset"], m.key_qpos[0])
+    jid = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j) for j in JOINTS.get(name, [])] or list(range(dof))
+    home = m.key_qpos[0][m.jnt_qposadr[jid]]
+    np.testing.assert_array_equal(exp.cfg_dict["reference"]["offset"], home)
     np.testing.assert_array_equal(exp.cfg_dict["loop"]["torque_limit"], limits)
     q0, _ = exp.initial_state(exp.reference())
-    np.testing.assert_allclose(q0, m.key_qpos[0] + 0.02, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(q0, home + 0.02, rtol=0, atol=1e-12)
 
 
 def test_other_keyframes_and_waypoints_take_names(tmp_path: Path) -> None:
@@ -340,3 +364,66 @@ def test_a_keyframe_takes_the_named_joints_positions(tmp_path: Path) -> None:
     adr = [m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j)] for j in joints]
     np.testing.assert_array_equal(exp.cfg_dict["reference"]["offset"], m.key_qpos[0][adr])
     assert exp.cfg_dict["model"]["joints"] == joints
+
+
+# ----- a gripper: [model] joints locks the other joints -------------------
+
+
+def test_a_gripper_is_locked_with_what_hangs_on_it() -> None:
+    """Menagerie's Panda with its hand: two finger slide joints, the tendon
+    that splits actuator8's force between them, and the equality that makes
+    one finger mimic the other. Naming the arm's seven hinges locks the
+    fingers at ``qpos0``, and takes what hangs on them with them."""
+    m0 = mujoco.MjModel.from_xml_path(str(_path("panda")))
+    plant = MujocoPlant.build(path=_path("panda"), end_effector="hand", joints=JOINTS["panda"])
+    assert plant.locked is not None
+    assert plant.locked.joints == ("finger_joint1", "finger_joint2")
+    assert plant.locked.tendons == ("split",)
+    assert plant.locked.actuators == ("actuator8",)
+    assert plant.locked.equalities == ("#0",)  # the file's equality has no name
+    m = plant.model
+    assert m.nq == m.nv == m.nu == m.njnt == 7 and m.ntendon == 0 and m.neq == 0
+    assert [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, j) for j in range(7)] == JOINTS["panda"]
+    # the keyframe keeps the arm's entries of the file's home posture
+    np.testing.assert_array_equal(m.key_qpos[0], m0.key_qpos[0][:7])
+    # nothing moved: the same bodies, masses and inertias (fingers welded where qpos0 puts them)
+    assert m.nbody == m0.nbody
+    np.testing.assert_array_equal(m.body_mass, m0.body_mass)
+    np.testing.assert_array_equal(m.body_inertia, m0.body_inertia)
+    d0 = mujoco.MjData(m0)
+    mujoco.mj_forward(m0, d0)
+    plant.reset(m.qpos0, np.zeros(7))
+    mujoco.mj_forward(m, plant.data)
+    np.testing.assert_allclose(plant.data.xpos, d0.xpos, rtol=0, atol=1e-15)
+
+
+def test_the_nominal_model_of_a_gripper_is_the_same_locked_or_not() -> None:
+    """``Arm.from_mjcf`` merges the locked fingers into the last link; it
+    gives the same arm from the file and from the locked spec that the plant
+    is built of (the one starting point, :func:`prescribed.plant.arm_spec`)."""
+    from prescribed.plant import arm_spec
+
+    a0 = Arm.from_mjcf(_path("panda"), joints=JOINTS["panda"], end_effector="hand")
+    a1 = Arm.from_mjcf(arm_spec(_path("panda"), None, JOINTS["panda"]).compile(), end_effector="hand")
+    assert a0.to_toml() == a1.to_toml()
+
+
+def test_a_gripper_file_without_joints_names_the_key_to_set(tmp_path: Path) -> None:
+    p = _experiment(tmp_path, "panda", _sines(7))
+    p.write_text("\n".join(x for x in p.read_text().splitlines() if not x.startswith("joints =")) + "\n")
+    with pytest.raises(prescribed.ExperimentError) as info:
+        Experiment.load(p)
+    msg = str(info.value)
+    assert str(p) in msg and "joints" in msg, msg
+
+
+def test_an_unknown_joint_names_the_file_line_key_and_the_joints(tmp_path: Path) -> None:
+    p = _experiment(tmp_path, "panda", _sines(7))
+    p.write_text(p.read_text().replace('"joint7"', '"joint8"'))
+    line = next(i for i, x in enumerate(p.read_text().splitlines(), 1) if x.startswith("joints ="))
+    with pytest.raises(prescribed.ExperimentError) as info:
+        Experiment.load(p)
+    msg = str(info.value)
+    assert str(p) in msg and f"line {line}," in msg and "`model.joints`" in msg, msg
+    assert "no joint named 'joint8'" in msg and "finger_joint1" in msg, msg
+    assert not (tmp_path / "out").exists()

@@ -192,6 +192,8 @@ class SweepConfig:
     warnings: tuple[str, ...] = ()
     #: Grid parameters over which the random draws are shared (``[sweep] paired``).
     paired: tuple[str, ...] = ()
+    #: ``[model] joints``: the arm's hinges, every other joint of the file locked.
+    joints: Optional[tuple[str, ...]] = None
     experiment: dict = field(default_factory=dict, compare=False, hash=False)
 
     @property
@@ -262,7 +264,8 @@ class SweepConfig:
             "nominal": self.nominal_toml,
         }
         arm = {k: v for k, v in (("robot", self.robot), ("end_effector", self.end_effector),
-                                 ("armature", self.armature)) if v is not None}
+                                 ("armature", self.armature),
+                                 ("joints", None if self.joints is None else list(self.joints))) if v is not None}
         if arm:
             identity["arm"] = {**arm, "nominal": self.arm_toml}
         canonical = json.dumps(identity, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
@@ -534,6 +537,7 @@ def parse_sweep_config(text: str, source: str = "<string>", base_dir: Optional[P
         robot=arm_setup.robot,
         end_effector=arm_setup.end_effector,
         armature=arm_setup.armature,
+        joints=None if arm_setup.joints is None else tuple(arm_setup.joints),
         friction_model=sw.friction_model,
         shard_size=sw.shard_size,
         worst_cases=sw.worst_cases,

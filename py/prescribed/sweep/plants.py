@@ -237,7 +237,7 @@ def _plant_kwargs(cfg: SweepConfig, s: Sample) -> dict[str, Any]:
     """The arguments of :meth:`prescribed.plant.MujocoPlant.build` for sample ``s``."""
     return {"params": plant_params(cfg, s), "path": plant_path(cfg), "timestep": cfg.dt,
             "nuserdata": userdata_size(cfg.n, cfg.max_delay), "end_effector": cfg.end_effector,
-            "armature": cfg.armature}
+            "armature": cfg.armature, "joints": cfg.joints}
 
 
 def build_model(cfg: SweepConfig, s: Sample) -> mujoco.MjModel:
@@ -306,7 +306,8 @@ def check_experiment(cfg: SweepConfig, every: float = 0.01) -> None:
     from ..runner import check_reference
 
     setup = Setup(cfg)
-    model = build_plant_model(path=plant_path(cfg), end_effector=cfg.end_effector, armature=cfg.armature)
+    model = build_plant_model(path=plant_path(cfg), end_effector=cfg.end_effector, armature=cfg.armature,
+                              joints=cfg.joints)
     check_kinematics(setup.arm, model, policy="warn")
     k = max(1, int(round(every / cfg.dt)))
     check_reference(model, setup.reference, np.arange(0, setup.steps, k) * float(cfg.dt))
