@@ -69,6 +69,23 @@ pub struct ModelConfig {
     /// gripper's fingers); `None`: every hinge of the chain to the end
     /// effector.
     pub joints: Option<Vec<String>>,
+    /// Which of the MJCF's joint effects the controllers' nominal model
+    /// knows (`Link::damping`, `Link::frictionloss`); empty (the default):
+    /// neither, both are plant effects only. Not with `nominal`, whose
+    /// file states its own.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub nominal_knows: Vec<JointEffect>,
+}
+
+/// A joint effect of the MJCF the nominal model may know
+/// (`[model] nominal_knows`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum JointEffect {
+    /// Viscous joint damping (`damping`): `d qd`.
+    Damping,
+    /// Dry joint friction (`frictionloss`): `f sign(qd)`.
+    Frictionloss,
 }
 
 impl Default for ModelConfig {
@@ -81,6 +98,7 @@ impl Default for ModelConfig {
             mass_scale: 1.3,
             end_effector: None,
             joints: None,
+            nominal_knows: Vec::new(),
         }
     }
 }
@@ -324,6 +342,21 @@ impl ExperimentConfig {
             .map_err(|e| (qualify("reference", e.param_name().unwrap_or_default()), e))?;
         if let Some(a) = self.model.armature {
             rule::non_negative("model.armature", a).map_err(at("model"))?;
+        }
+        let knows = &self.model.nominal_knows;
+        if (1..knows.len()).any(|k| knows[..k].contains(&knows[k])) {
+            return Err(at("model")(Error::invalid(
+                "model.nominal_knows",
+                format!("{knows:?}"),
+                "names an effect twice",
+            )));
+        }
+        if !knows.is_empty() && self.model.nominal.is_some() {
+            return Err(at("model")(Error::invalid(
+                "model.nominal_knows",
+                format!("{knows:?}"),
+                "applies to the nominal model read from the MJCF; a `nominal` file states its own damping and frictionloss",
+            )));
         }
         if self.model.mjcf.is_some() && self.model.robot.is_some() {
             return Err((

@@ -673,6 +673,88 @@ fn armature_adds_to_the_diagonal_and_to_rnea() {
     }
 }
 
+/// The joint friction a nominal model may know (`Link::damping`,
+/// `Link::frictionloss`): RNEA and the bias gain `d qd + f sign(qd)` per
+/// joint, `M(q)` and gravity are unchanged, and a joint at rest gets no dry
+/// friction (sign(0) = 0).
+#[test]
+fn known_joint_friction_adds_to_rnea_and_the_bias_only() {
+    let bare = asymmetric_chain();
+    let damping = [0.5, 0.0, 2.0, 0.1];
+    let frictionloss = [0.0, 0.3, 0.2, 1.5];
+    let links = bare
+        .links()
+        .iter()
+        .enumerate()
+        .map(|(i, l)| prescribed::model::Link {
+            damping: damping[i],
+            frictionloss: frictionloss[i],
+            ..l.clone()
+        })
+        .collect();
+    let with = SerialChain::new(
+        "with friction",
+        links,
+        bare.gravity().into(),
+        bare.end_effector_offset().into(),
+    )
+    .unwrap();
+    let n = bare.dof();
+    for s in states(n, 31) {
+        assert_eq!(with.mass_matrix(&s.q), bare.mass_matrix(&s.q));
+        assert_eq!(with.gravity_torque(&s.q), bare.gravity_torque(&s.q));
+        let a = with.inverse_dynamics(&s.q, &s.qd, &s.qdd);
+        let b = bare.inverse_dynamics(&s.q, &s.qd, &s.qdd);
+        let hb = with.bias(&s.q, &s.qd);
+        let hb0 = bare.bias(&s.q, &s.qd);
+        for i in 0..n {
+            let f = damping[i] * s.qd[i] + frictionloss[i] * s.qd[i].signum();
+            assert_close(
+                a[i] - b[i],
+                f,
+                1e-12,
+                "RNEA difference is d qd + f sign(qd)",
+            );
+            assert_close(
+                hb[i] - hb0[i],
+                f,
+                1e-12,
+                "bias difference is d qd + f sign(qd)",
+            );
+        }
+        let rest = vec![0.0; n];
+        assert_eq!(with.bias(&s.q, &rest), bare.bias(&s.q, &rest));
+    }
+    // The TOML form round-trips the new fields, and leaves them out when zero.
+    let text = with.to_toml();
+    assert!(text.contains("damping = 0.5") && text.contains("frictionloss = 1.5"));
+    assert_eq!(SerialChain::from_toml_str(&text, "t").unwrap(), with);
+    assert!(!bare.to_toml().contains("damping"));
+}
+
+#[test]
+fn negative_or_non_finite_joint_friction_is_refused_by_name() {
+    let bare = asymmetric_chain();
+    for (field, v) in [
+        ("damping", -1.0),
+        ("frictionloss", -0.1),
+        ("damping", f64::NAN),
+        ("frictionloss", f64::INFINITY),
+    ] {
+        let mut links: Vec<_> = bare.links().to_vec();
+        if field == "damping" {
+            links[2].damping = v;
+        } else {
+            links[2].frictionloss = v;
+        }
+        let err = SerialChain::new("bad", links, bare.gravity().into(), [0.0; 3]).unwrap_err();
+        assert!(
+            err.to_string().contains(&format!("links[2].{field}")),
+            "{field} = {v}: {err}"
+        );
+    }
+}
+
 #[test]
 fn quat_and_rpy_give_the_same_chain() {
     let rpy = asymmetric_chain();

@@ -114,14 +114,18 @@ class Arm:
         joints: Sequence[str] | None = None,
         end_effector: str | None = None,
         armature: bool = True,
+        damping: bool = False,
+        frictionloss: bool = False,
     ) -> Arm:
         """The nominal model of the serial arm in an MJCF file or a `mujoco.MjModel`.
 
         Rules in `prescribed.nominal`: hinges on the chain from the world to the
         end effector (a site or a body; default the site `end_effector`), other
         joints locked at qpos0 and lumped into their link, armature on M's
-        diagonal when `armature`. Damping, friction loss and joint limits are
-        plant effects and stay out of the nominal model.
+        diagonal when `armature`. Joint limits are plant effects and stay out
+        of the nominal model; so are the file's joint damping and friction
+        loss unless `damping` / `frictionloss` (then RNEA adds
+        `d qd + f sign(qd)`).
         """
     @staticmethod
     def from_links(

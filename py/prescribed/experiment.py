@@ -7,8 +7,11 @@ file, line and key) and resolves everything a run is built from, through one
 path:
 
 - ``[model]``: the plant's MJCF (``robot`` or ``mjcf``), its ``end_effector``
-  (a site or body), its ``joints``, ``armature`` and ``mass_scale``, and the
-  controllers' nominal arm (``nominal``, else read from the same MJCF);
+  (a site or body), its ``joints`` (every other joint locked in nominal
+  model and plant alike), ``armature`` and ``mass_scale``, and the
+  controllers' nominal arm (``nominal``, else read from the same MJCF;
+  ``nominal_knows = ["damping", "frictionloss"]`` makes it know the file's
+  joint damping and friction loss, plant effects only by default);
 - ``[run]``, ``[plant]``, ``[reference]``: horizon and initial state, the
   injected friction and disturbance, the reference;
 - ``[loop]``: the true loop the plant runs with (noise, encoder, estimated
@@ -131,13 +134,18 @@ class Experiment:
             raise ExperimentError(
                 f"{_at(path, 'model.end_effector')}: end_effector = {ee!r}: {display_path(mjcf_path)} "
                 f"has no site or body of that name" + _frames_hint(spec_model))
+        # The Rust schema checks the key below (its line and its values);
+        # here it only says which effects the nominal model reads.
+        knows = model.get("nominal_knows")
+        knows = [str(k) for k in knows] if isinstance(knows, list) else []
         if nominal_path is not None:
             arm = Arm.from_toml(nominal_path)
-        elif mjcf_path == mjcf.DEFAULT_MJCF and ee is None and joints is None and armature is None:
+        elif mjcf_path == mjcf.DEFAULT_MJCF and ee is None and joints is None and armature is None and not knows:
             arm = Arm.default()
         else:
             try:
-                arm = Arm.from_mjcf(spec_model, joints=joints, end_effector=ee)
+                arm = Arm.from_mjcf(spec_model, joints=joints, end_effector=ee,
+                                    damping="damping" in knows, frictionloss="frictionloss" in knows)
             except ValueError as exc:
                 raise ExperimentError(f"{_at(path, 'model.joints' if joints is not None else 'model')}: {exc}") from exc
         cfg = _config_with_keyframes(path, spec_model, Path(mjcf_path), joints, arm.dof)

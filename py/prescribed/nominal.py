@@ -25,9 +25,11 @@ Rules (see ``docs/any-arm.md``):
   ``joints=None`` a body with a joint that branches off an earlier link, or
   hangs off the world beside the chain, makes the model not a serial chain.
 - ``armature=True`` adds each joint's ``dof_armature`` to ``M(q)``'s
-  diagonal. Damping, friction loss, joint limits, actuator limits and
-  contacts are plant effects the controller does not know: they stay out of
-  the nominal model.
+  diagonal. Joint limits, actuator limits and contacts are plant effects the
+  controller does not know: they stay out of the nominal model. So are
+  damping and friction loss unless asked (``damping=True``,
+  ``frictionloss=True``; an experiment's ``[model] nominal_knows``): then
+  RNEA adds ``d qd + f sign(qd)``.
 - Gravity is ``opt.gravity`` (zero when gravity is disabled).
 """
 
@@ -194,12 +196,19 @@ def chain_from_mjcf(
     joints: Optional[Sequence[str]] = None,
     end_effector: Optional[str] = None,
     armature: bool = True,
+    damping: bool = False,
+    frictionloss: bool = False,
 ) -> dict[str, Any]:
     """The serial chain of ``source`` as plain data for :meth:`prescribed.Arm.from_links`.
 
+    ``damping`` and ``frictionloss`` (off by default: plant effects the
+    controller does not know) copy each arm joint's ``dof_damping`` and
+    ``dof_frictionloss`` into its link, which RNEA then adds as
+    ``d qd + f sign(qd)``.
+
     Returns a dict with ``name``, ``links`` (one dict per link: ``name``,
     ``origin``, ``quat``, ``axis``, ``mass``, ``com``, ``inertia``,
-    ``armature``), ``gravity``, ``end_effector`` (the point in the last link's
+    ``armature``, and ``damping``, ``frictionloss`` when asked), ``gravity``, ``end_effector`` (the point in the last link's
     frame) and, for the record, ``joints`` (the arm's joint names),
     ``locked`` (the joints locked at ``qpos0``) and ``end_effector_name``.
 
@@ -306,6 +315,8 @@ def chain_from_mjcf(
                 "inertia": [float(il[0, 0]), float(il[1, 1]), float(il[2, 2]),
                             float(il[0, 1]), float(il[0, 2]), float(il[1, 2])],
                 "armature": float(m.dof_armature[m.jnt_dofadr[j]]) if armature else 0.0,
+                **({"damping": float(m.dof_damping[m.jnt_dofadr[j]])} if damping else {}),
+                **({"frictionloss": float(m.dof_frictionloss[m.jnt_dofadr[j]])} if frictionloss else {}),
             }
         )
         prev_anchor, prev_rot, prev_quat = anchors[k], R, np.array(d.xquat[b], dtype=float)

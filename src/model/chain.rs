@@ -5,7 +5,10 @@
 //! link frame is the parent frame translated to `origin`, turned by the fixed
 //! `rpy` (or the unit quaternion `quat`) and then by `q` about `axis`. Mass
 //! properties are in the link frame; `armature` is the rotor inertia that the
-//! joint adds to the diagonal of `M(q)` (the simulator's `armature`).
+//! joint adds to the diagonal of `M(q)` (the simulator's `armature`), and
+//! `damping` and `frictionloss` the joint friction the nominal model knows
+//! (zero unless it says so: by default the simulator's joint friction is a
+//! plant effect the controller does not know).
 
 use std::path::Path;
 
@@ -43,6 +46,17 @@ pub struct Link {
     /// Rotor inertia reflected to the joint, kg m^2 (>= 0): added to `M_ii`.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub armature: f64,
+    /// Viscous joint damping the nominal model knows, N m s/rad (>= 0):
+    /// RNEA adds `damping * qd_i` to joint `i`'s torque (the simulator's
+    /// joint `damping`, whose passive force is `-damping * qd_i`).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub damping: f64,
+    /// Dry (Coulomb) joint friction the nominal model knows, N m (>= 0):
+    /// RNEA adds `frictionloss * sign(qd_i)` (zero at `qd_i = 0`) to joint
+    /// `i`'s torque, the simulator's joint `frictionloss` while the joint
+    /// slides.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub frictionloss: f64,
 }
 
 fn is_zero(x: &f64) -> bool {
@@ -92,6 +106,8 @@ pub(crate) struct LinkData {
     /// link frame: `inertia + mass (|c|^2 E - c c^T)`.
     pub inertia_origin: Matrix3<f64>,
     pub armature: f64,
+    pub damping: f64,
+    pub frictionloss: f64,
 }
 
 /// A validated serial chain of revolute joints.
@@ -269,13 +285,15 @@ fn validate_link(i: usize, link: &Link) -> Result<LinkData> {
         }
     }
     rule::positive(&tag("mass"), link.mass)?;
-    rule::finite(&tag("armature"), link.armature)?;
-    if link.armature < 0.0 {
-        return Err(Error::invalid(
-            &tag("armature"),
-            link.armature,
-            "must be >= 0",
-        ));
+    for (field, v) in [
+        ("armature", link.armature),
+        ("damping", link.damping),
+        ("frictionloss", link.frictionloss),
+    ] {
+        rule::finite(&tag(field), v)?;
+        if v < 0.0 {
+            return Err(Error::invalid(&tag(field), v, "must be >= 0"));
+        }
     }
     let fixed = match link.quat {
         None => rotation::rpy(link.rpy[0], link.rpy[1], link.rpy[2]),
@@ -343,5 +361,7 @@ fn validate_link(i: usize, link: &Link) -> Result<LinkData> {
         inertia_origin: inertia
             + (Matrix3::identity() * com.dot(&com) - com * com.transpose()) * link.mass,
         armature: link.armature,
+        damping: link.damping,
+        frictionloss: link.frictionloss,
     })
 }

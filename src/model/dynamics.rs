@@ -51,9 +51,26 @@ impl Workspace {
     }
 }
 
+/// The joint friction torque the nominal model knows (`Link::damping`,
+/// `Link::frictionloss`): `d qd + f sign(qd)`, with `sign(0) = 0`.
+#[inline]
+fn joint_friction(damping: f64, frictionloss: f64, qd: f64) -> f64 {
+    let sign = if qd > 0.0 {
+        1.0
+    } else if qd < 0.0 {
+        -1.0
+    } else {
+        0.0
+    };
+    damping * qd + frictionloss * sign
+}
+
 impl SerialChain {
     /// Recursive Newton-Euler inverse dynamics:
-    /// `tau = M(q) qdd + C(q, qd) qd + g(q)` when `with_gravity`, else without `g`.
+    /// `tau = M(q) qdd + C(q, qd) qd + g(q) + D qd + F sign(qd)` when
+    /// `with_gravity`, else without `g`; `D` and `F` are the joint damping
+    /// and dry friction the nominal model knows (`Link::damping`,
+    /// `Link::frictionloss`; zero unless the model says so).
     /// `qd` or `qdd` set to `None` means zero. Slices must have length `dof()`.
     pub fn rnea_into(
         &self,
@@ -126,6 +143,9 @@ impl SerialChain {
             let f = force[i] + f_c;
             let m = moment[i] + n_c;
             tau[i] = l.axis.dot(&m) + qdd.map_or(0.0, |v| l.armature * v[i]);
+            if l.damping != 0.0 || l.frictionloss != 0.0 {
+                tau[i] += qd.map_or(0.0, |v| joint_friction(l.damping, l.frictionloss, v[i]));
+            }
             f_child = f;
             n_child = m;
         }
@@ -139,7 +159,8 @@ impl SerialChain {
         tau
     }
 
-    /// The bias `C(q, qd) qd + g(q)` (RNEA with zero acceleration).
+    /// The bias `C(q, qd) qd + g(q)` (RNEA with zero acceleration; plus the
+    /// known joint friction `D qd + F sign(qd)`, when the model has any).
     pub fn bias(&self, q: &[f64], qd: &[f64]) -> Vec<f64> {
         let mut tau = vec![0.0; self.dof()];
         let mut ws = Workspace::new(self.dof());
@@ -147,7 +168,8 @@ impl SerialChain {
         tau
     }
 
-    /// Coriolis and centrifugal torques `C(q, qd) qd` alone.
+    /// Coriolis and centrifugal torques `C(q, qd) qd` alone (plus the known
+    /// joint friction `D qd + F sign(qd)`, when the model has any).
     pub fn coriolis(&self, q: &[f64], qd: &[f64]) -> Vec<f64> {
         let mut tau = vec![0.0; self.dof()];
         let mut ws = Workspace::new(self.dof());

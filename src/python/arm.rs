@@ -61,26 +61,32 @@ impl Arm {
     #[staticmethod]
     fn default(py: Python<'_>) -> PyResult<Self> {
         let path = py.import("prescribed.mjcf")?.getattr("DEFAULT_MJCF")?;
-        Self::from_mjcf(py, &path, None, None, true)
+        Self::from_mjcf(py, &path, None, None, true, false, false)
     }
 
     /// The nominal model of the serial arm in an MJCF file or a compiled
     /// `mujoco.MjModel` (read by `prescribed.nominal.chain_from_mjcf`, which
     /// documents the rules); `joints` names the arm's hinges, `end_effector`
-    /// a site or a body, `armature` adds each joint's armature to `M`.
+    /// a site or a body, `armature` adds each joint's armature to `M`;
+    /// `damping` and `frictionloss` make the model know the file's joint
+    /// damping and friction loss (RNEA adds `d qd + f sign(qd)`).
     #[staticmethod]
-    #[pyo3(signature = (source, *, joints=None, end_effector=None, armature=true))]
+    #[pyo3(signature = (source, *, joints=None, end_effector=None, armature=true, damping=false, frictionloss=false))]
     fn from_mjcf(
         py: Python<'_>,
         source: &Bound<'_, PyAny>,
         joints: Option<Vec<String>>,
         end_effector: Option<String>,
         armature: bool,
+        damping: bool,
+        frictionloss: bool,
     ) -> PyResult<Self> {
         let kw = pyo3::types::PyDict::new(py);
         kw.set_item("joints", joints)?;
         kw.set_item("end_effector", end_effector)?;
         kw.set_item("armature", armature)?;
+        kw.set_item("damping", damping)?;
+        kw.set_item("frictionloss", frictionloss)?;
         let d = py
             .import("prescribed.nominal")?
             .getattr("chain_from_mjcf")?
@@ -97,7 +103,8 @@ impl Arm {
 
     /// An arm from its links, each a dict with the keys of a `[[links]]`
     /// table of the TOML form (`origin`, `rpy` or `quat`, `axis`, `mass`,
-    /// `com`, `inertia`, `armature`, `name`), checked as that file is.
+    /// `com`, `inertia`, `armature`, `damping`, `frictionloss`, `name`),
+    /// checked as that file is.
     #[staticmethod]
     #[pyo3(signature = (links, end_effector, gravity=None, name=""))]
     fn from_links(

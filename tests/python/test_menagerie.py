@@ -131,15 +131,18 @@ def test_from_mjcf_dynamics_match_mujoco_at_random_states(name: str) -> None:
         np.testing.assert_allclose(arm.end_effector(q), tip, rtol=0, atol=1e-10)
 
 
-def test_the_nominal_model_does_not_know_damping_or_friction_loss() -> None:
-    """Joint damping and friction loss in the file are plant effects only.
+def test_the_nominal_model_does_not_know_damping_or_friction_loss_unless_told() -> None:
+    """Joint damping and friction loss in the file are plant effects; the
+    nominal model knows them only when asked (``Arm.from_mjcf(...,
+    damping=True, frictionloss=True)``, an experiment's ``[model]
+    nominal_knows``).
 
-    There is no switch: ``Arm.from_mjcf`` reads neither (``nominal.py``), and
-    the Rust ``Link`` has no field for them, so a switch needs Rust. This
-    test states today's behaviour: the FR3's nominal model is the same with
-    its damping and friction loss multiplied by 100, and its bias is
-    MuJoCo's ``qfrc_bias`` (Coriolis and gravity), which leaves out the
-    passive forces MuJoCo adds for them."""
+    By default the FR3's nominal model is the same with its damping and
+    friction loss multiplied by 100, and its bias is MuJoCo's ``qfrc_bias``
+    (Coriolis and gravity). Told, its bias adds MuJoCo's damper force
+    exactly (``qfrc_bias - qfrc_damper``) and ``f sign(q')``, which is
+    MuJoCo's friction-loss force on a joint that slides on (not near a
+    reversal, where its soft constraint is less than ``f``)."""
     path = _path("fr3")
     spec = mujoco.MjSpec.from_file(str(path))
     m0 = spec.copy().compile()
@@ -156,13 +159,62 @@ def test_the_nominal_model_does_not_know_damping_or_friction_loss() -> None:
     assert not any(k in link for link in links for k in ("damping", "frictionloss", "friction"))
     d = mujoco.MjData(m0)
     q = np.array(m0.key_qpos[0])
-    qd = np.full(7, 1.0)
+    qd = np.linspace(-1.0, 1.2, 7)
     d.qpos[:], d.qvel[:] = q, qd
     mujoco.mj_forward(m0, d)
     np.testing.assert_allclose(a0.bias(q, qd), d.qfrc_bias, rtol=0, atol=1e-9)
     # MuJoCo's damping force on the plant, -b q', is not in the nominal bias
     np.testing.assert_allclose(d.qfrc_damper, -m0.dof_damping * qd, rtol=1e-12)
     assert np.abs(a0.bias(q, qd) - (d.qfrc_bias - d.qfrc_passive)).max() > 0.1
+
+    # Told: the switch, one effect at a time and both.
+    damped = Arm.from_mjcf(m0, end_effector="attachment_site", damping=True)
+    np.testing.assert_allclose(damped.bias(q, qd), d.qfrc_bias - d.qfrc_damper, rtol=0, atol=1e-9)
+    np.testing.assert_array_equal(damped.mass_matrix(q), a0.mass_matrix(q))
+    both = Arm.from_mjcf(m0, end_effector="attachment_site", damping=True, frictionloss=True)
+    expected = d.qfrc_bias - d.qfrc_damper + m0.dof_frictionloss * np.sign(qd)
+    np.testing.assert_allclose(both.bias(q, qd), expected, rtol=0, atol=1e-9)
+    # f sign(q') is MuJoCo's friction-loss force on a joint that slides on
+    # (a soft constraint: it saturates at f; near a reversal it is not f sign(q'))
+    one = mujoco.MjModel.from_xml_string(
+        '<mujoco><option gravity="0 0 0"/><worldbody><body>'
+        '<inertial pos="0.1 0 0" mass="1" diaginertia="0.01 0.01 0.01"/>'
+        '<joint axis="0 0 1" frictionloss="0.5"/></body></worldbody></mujoco>')
+    d1 = mujoco.MjData(one)
+    for v, push in ((1.0, 2.0), (-1.0, -2.0), (1.0, 0.0), (-0.5, 0.0)):
+        d1.qvel[:], d1.qfrc_applied[:] = v, push
+        mujoco.mj_forward(one, d1)
+        np.testing.assert_allclose(d1.qfrc_constraint, [-0.5 * np.sign(v)], rtol=1e-9)
+    fl = Arm.from_mjcf(m0, end_effector="attachment_site", frictionloss=True)
+    assert "frictionloss" in fl.to_toml() and "damping" not in fl.to_toml()
+
+
+def test_nominal_knows_in_the_experiment_file(tmp_path: Path) -> None:
+    p = _experiment(tmp_path, "fr3", _sines(7))
+    p.write_text(p.read_text().replace("[plant]", 'nominal_knows = ["damping", "frictionloss"]\n\n[plant]'))
+    exp = Experiment.load(p)
+    m = mujoco.MjModel.from_xml_path(str(_path("fr3")))
+    want = Arm.from_mjcf(m, end_effector="attachment_site", damping=True, frictionloss=True)
+    assert exp.arm.to_toml() == want.to_toml()
+    assert exp.cfg_dict["model"]["nominal_knows"] == ["damping", "frictionloss"]
+    # the default leaves the key out of the resolved file (results stay byte-identical)
+    plain = Experiment.load(_experiment(tmp_path, "gen3", _sines(7)))
+    assert "nominal_knows" not in plain.cfg_dict["model"]
+
+
+@pytest.mark.parametrize("value, words", [
+    ('["mass"]', "unknown variant `mass`"),
+    ('["damping", "damping"]', "names an effect twice"),
+    ('"damping"', "nominal_knows"),
+])
+def test_a_bad_nominal_knows_names_the_file_line_and_key(tmp_path: Path, value: str, words: str) -> None:
+    p = _experiment(tmp_path, "fr3", _sines(7))
+    p.write_text(p.read_text().replace("[plant]", f"nominal_knows = {value}\n\n[plant]"))
+    line = next(i for i, x in enumerate(p.read_text().splitlines(), 1) if x.startswith("nominal_knows"))
+    with pytest.raises(ValueError) as info:
+        Experiment.load(p)
+    msg = str(info.value)
+    assert str(p) in msg and f"line {line}" in msg and words in msg, msg
 
 
 # ----- the limits, and none left to MuJoCo --------------------------------
