@@ -87,6 +87,11 @@ wheel-test: wheel
 	# every extra the README offers, installed by pip as written, and the commands it enables
 	$(CI_DIR)/wheel-venv/bin/python -m pip install --quiet "$$(ls $(abspath $(WHEEL_DIR))/prescribed-*.whl)[video,cluster]"
 	cd /tmp && env -u PYTHONPATH $(abspath $(CI_DIR))/wheel-venv/bin/python $(abspath .ci/wheel_test.py) extras
+	# the test extra: pytest, hypothesis and Pinocchio, the oracle the dynamics tests use, against the installed wheel
+	$(CI_DIR)/wheel-venv/bin/python -m pip install --quiet "$$(ls $(abspath $(WHEEL_DIR))/prescribed-*.whl)[test]"
+	$(CI_DIR)/wheel-venv/bin/python -c "import pinocchio, hypothesis, pytest"
+	cd /tmp && env -u PYTHONPATH $(abspath $(CI_DIR))/wheel-venv/bin/python -m pytest -q -p no:cacheprovider \
+		--rootdir $(abspath .) $(abspath tests/python/test_oracle.py) $(abspath tests/python/test_menagerie.py)
 	du -sh $(CI_DIR)/wheel-venv/lib/python3*/site-packages/prescribed
 
 # The in-step tests with the same release wheel on the oldest and the newest

@@ -35,11 +35,15 @@ def _size(path: Path) -> int:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", default=str(ROOT / "results" / "install" / "first_make_test.json"))
+    ap.add_argument("--clone", help="clone into this (new) folder and keep it (default: a temporary one)")
     args = ap.parse_args()
     commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True,
                             check=True).stdout.strip()
     with tempfile.TemporaryDirectory(prefix="first-make-test-") as tmp:
-        clone = Path(tmp) / "clone"
+        clone = Path(args.clone).resolve() if args.clone else Path(tmp) / "clone"
+        if clone.exists():
+            print(f"{clone} exists; give a new folder", file=sys.stderr)
+            return 2
         subprocess.run(["git", "clone", "-q", str(ROOT), str(clone)], check=True)
         load = os.getloadavg()[0]
         start = time.monotonic()
