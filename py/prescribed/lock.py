@@ -115,11 +115,11 @@ def lock_joints(spec: mujoco.MjSpec, keep: Sequence[str]) -> LockReport:
     acts = [k for a in range(m.nu) if a not in actuators
             for k in range(int(m.actuator_actadr[a]), int(m.actuator_actadr[a]) + int(m.actuator_actnum[a]))
             if m.actuator_actadr[a] >= 0]
-    for k, key in enumerate(spec.keys):
-        key.qpos = np.asarray(m.key_qpos[k])[qpos].tolist()
-        key.qvel = np.asarray(m.key_qvel[k])[qvel].tolist()
-        key.ctrl = np.asarray(m.key_ctrl[k])[ctrl].tolist()
-        key.act = np.asarray(m.key_act[k])[acts].tolist()
+    for row, key in enumerate(spec.keys):
+        key.qpos = np.asarray(m.key_qpos[row])[qpos].tolist()
+        key.qvel = np.asarray(m.key_qvel[row])[qvel].tolist()
+        key.ctrl = np.asarray(m.key_ctrl[row])[ctrl].tolist()
+        key.act = np.asarray(m.key_act[row])[acts].tolist()
 
     report = LockReport(
         joints=tuple(names[j] for j in locked),

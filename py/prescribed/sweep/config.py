@@ -34,6 +34,9 @@ outside mass_scale's domain (real in (0, inf))``). Unknown keys are refused.
     delay_steps = { dist = "uniform", low = 0, high = 3 }   # integers, inclusive
     torque_limit = 150.0           # a bare number (or list) is "fixed"
 
+    [params.pp_itsmc]              # any key of a controller the sweep runs, by path
+    mu = { dist = "grid", values = [5.0, 10.0] }   # summary column "pp_itsmc.mu"
+
     [report]
     maps = [["mass_scale", "disturbance_scale"]]   # robustness maps (x, y)
     map_bins = 8                   # bins per axis where an axis is not a grid
@@ -52,6 +55,18 @@ Distributions (``dist``):
   varies slowest) that sample ``i`` walks deterministically, cycling
   (sample ``i`` sits at point ``i mod G``);
 - ``choice``: ``values``, drawn uniformly.
+
+Keys by path: a table ``[params.NAME]`` (``NAME`` a controller the sweep
+runs, whose table the resolved experiment has) samples that table's keys,
+with no code for them: each sample's controller is built from the
+experiment with the key set to the sample's value (one value, on every
+joint of a per-joint key; an integer where the experiment's value is one),
+and every controller of the sample is judged on that sample's PP-ITSMC
+ψ(t). The key's draws come from a stream fixed by its path alone. Each
+support value is checked by the experiment's Rust schema before the run (a
+refused value is an error naming the sweep file, line and key). The loop,
+``[design]`` and plant keys are not sampled by path yet: they are the named
+parameters below.
 
 Per-link (``mass_scale``, ``inertia_scale``, ``com_shift``) and per-joint
 (``damping``, ``armature``, ``frictionloss``) parameters take one draw shared
@@ -100,6 +115,7 @@ import hashlib
 import json
 import math
 import tomllib
+import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Optional, Sequence
@@ -120,6 +136,7 @@ from .schema import (
     ParamSpec,
     SweepFile,
     SweepTable,
+    path_param,
     toml_key,
     validation_messages,
 )
@@ -294,6 +311,80 @@ def param_columns(p: ParamSpec, n: int) -> list[str]:
     return [f"{p.name}_{i}" for i in range(1, n + 1)]
 
 
+def _path_tables(doc: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    """The tables of ``[params]`` that are not named parameters: experiment
+    tables whose keys are sampled by path (``[params.pp_itsmc] mu = ...``)."""
+    params = doc.get("params", {})
+    if not isinstance(params, dict):
+        return {}
+    return {k: v for k, v in params.items()
+            if k not in PARAMETERS and isinstance(v, dict) and "dist" not in v}
+
+
+#: Stream numbers of keys sampled by path start here (named parameters and
+#: the noise stream sit below it).
+PATH_STREAM_BASE = 1 << 20
+
+
+def path_info(path: str, current: Any) -> ParamInfo:
+    """The :class:`ParamInfo` of an experiment key sampled by its dotted
+    ``path``: one value per sample (a per-joint key gets it on every joint),
+    an integer where the experiment's value is one, any finite real (the
+    Rust schema checks the domain), and a stream number fixed by the path
+    alone (CRC-32), so adding or removing another parameter changes no
+    draw."""
+    first = current[0] if isinstance(current, list) and current else current
+    integer = isinstance(first, int) and not isinstance(first, bool)
+    pid = PATH_STREAM_BASE + zlib.crc32(path.encode())
+    return ParamInfo(path, pid, "scalar", integer, -math.inf, True, math.inf, True, "",
+                     f"the experiment's `{path}`, sampled by path", default=None, map_rank=50)
+
+
+def _support(p: ParamSpec) -> list[float]:
+    """Every value the distribution can take at its ends (fixed value, grid or choice points, window)."""
+    return [float(x) for k in ("value", "values", "low", "high") for x in getattr(p, k)]
+
+
+def _path_params(tables: dict[str, dict[str, Any]], exp: dict[str, Any], controllers: tuple[str, ...], n: int,
+                 where: "_Where", doc: dict[str, Any]) -> list[ParamSpec]:
+    """The experiment keys the sweep samples by path: ``table.key`` of a
+    controller the sweep runs, whose value the resolved experiment has. Each
+    support value is checked by the Rust schema (its error names the key)."""
+    from .._core import ExperimentConfig
+
+    out: list[ParamSpec] = []
+    for table, keys in tables.items():
+        if table not in controllers:
+            what = "a controller this sweep runs" if table in CONTROLLER_LABELS else "a controller's table"
+            raise where.error(["params", table],
+                              f"unknown parameter; a table here samples {what}'s keys by path "
+                              f"(controllers: {', '.join(controllers)})")
+        have = exp.get(table, {})
+        for key, raw in keys.items():
+            path = f"{table}.{key}"
+            if key not in have:
+                raise where.error(["params", table, key],
+                                  f"`{path}` is not a key of the experiment's [{table}] "
+                                  f"(its keys: {', '.join(sorted(have)) or 'none'})")
+            info = path_info(path, have[key])
+            try:
+                spec = path_param(info, raw, n)
+            except ValidationError as exc:
+                lines = [where.message(["params", table, key, *p], m)
+                         for p, m in validation_messages(exc, raw if isinstance(raw, dict) else {})]
+                raise SweepConfigError(lines[0] if len(lines) == 1 else f"{len(lines)} errors:\n" + "\n".join(lines)) \
+                    from None
+            for v in _support(spec):
+                probe = {**exp, table: {**have, key: int(v) if info.integer else v}}
+                try:
+                    ExperimentConfig.from_toml_str(tomli_w.dumps(probe), n)
+                except ValueError as exc:
+                    msg = str(exc).split(": ", 1)[-1] if "<string>" in str(exc) else str(exc)
+                    raise where.error(["params", table, key], f"{g(v)}: {msg}") from None
+            out.append(spec)
+    return out
+
+
 def _default_param(info: ParamInfo, experiment: dict) -> Optional[ParamSpec]:
     v = info.default_value(experiment)
     if v is None:
@@ -450,8 +541,12 @@ def parse_sweep_config(text: str, source: str = "<string>", base_dir: Optional[P
     exp.pop("design", None)
     nominal_toml = arm_setup.nominal_path.read_text() if arm_setup.nominal_path is not None else None
     n = arm.dof
+    # Experiment keys by path ([params.pp_itsmc] mu = ...): set aside, checked below.
+    by_path = _path_tables(doc)
+    named_doc = {**doc, "params": {k: v for k, v in doc.get("params", {}).items() if k not in by_path}} \
+        if by_path else doc
     try:
-        f = SweepFile.model_validate(doc, context={"n": n})
+        f = SweepFile.model_validate(named_doc, context={"n": n})
     except ValidationError as exc:
         raise where.invalid(exc, doc) from None
     sw = f.sweep
@@ -486,6 +581,7 @@ def parse_sweep_config(text: str, source: str = "<string>", base_dir: Optional[P
             spec = _default_param(info, exp)
         if spec is not None:
             specs.append(spec)
+    specs += _path_params(by_path, exp, tuple(sw.controllers), n, where, doc)
     warnings: list[str] = []
     grid_size = math.prod(len(p.values) for p in specs if p.dist == "grid")
     if grid_size > 1 and sw.samples % grid_size:

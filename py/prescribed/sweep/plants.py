@@ -33,10 +33,11 @@ import tomllib
 import tempfile
 from functools import lru_cache
 from pathlib import Path
-from typing import Any
+from typing import Any, Optional
 
 import mujoco
 import numpy as np
+import tomli_w
 
 from .. import mjcf, robots
 from .._core import Arm, ClosedLoop, Controller, ExperimentConfig, PlantEffects, PpItsmcRobust
@@ -342,17 +343,60 @@ class Setup:
         self.q0 = q_ref0 + np.asarray(run["q0_offset"], dtype=float)
         self.qd0 = np.asarray(run["qd0"], dtype=float)
 
+    def experiment(self, s: Sample) -> Optional[ExperimentConfig]:
+        """The sample's experiment: the sweep's, with the keys it samples by
+        path set to the sample's values (None: it samples none)."""
+        paths = [p for p in self.cfg.params if p.path_info is not None]
+        if not paths:
+            return None
+        exp = {k: (dict(v) if isinstance(v, dict) else v) for k, v in self.cfg.experiment.items()}
+        for p in paths:
+            table, key = p.name.split(".", 1)
+            v = s.scalar(p.name)
+            exp[table][key] = int(v) if p.info.integer else v
+        return ExperimentConfig.from_toml_str(tomli_w.dumps(exp), self.cfg.n)
+
+    def _sampled(self, s: Sample, controller: str) -> tuple[Optional[Controller], Any]:
+        """The controller of the sample and the PP-ITSMC it builds on: the
+        shard's, or built from the sample's experiment when the sweep samples
+        a key of its table by path."""
+        exp = self.experiment(s)
+        if exp is None:
+            return self.ctrl.get(controller), self.pp
+        touched = {p.name.split(".", 1)[0] for p in self.cfg.params if p.path_info is not None}
+        pp = exp.pp_itsmc(self.arm) if "pp_itsmc" in touched else self.pp
+        ctrl = exp.controller(controller, self.arm) if controller in touched else self.ctrl.get(controller)
+        return ctrl, pp
+
+    def envelope(self, s: Sample) -> Any:
+        """The PP-ITSMC whose psi(t) the sample's runs are judged on: the
+        shard's, or the sample's when the sweep samples ``pp_itsmc`` keys."""
+        return self._sampled(s, "pp_itsmc")[1]
+
+    def _path_values(self, s: Sample, controller: str) -> dict[str, Any]:
+        """The sample's values of ``controller``'s keys sampled by path, as keywords."""
+        out: dict[str, Any] = {}
+        for p in self.cfg.params:
+            if p.path_info is not None and p.name.split(".", 1)[0] == controller:
+                v = s.scalar(p.name)
+                out[p.name.split(".", 1)[1]] = int(v) if p.info.integer else v
+        return out
+
     def loop(self, s: Sample, controller: str) -> ClosedLoop:
         effects = plant_effects(self.cfg, s)
         if self.tabulate_effects:
             effects = effects.tabulated(float(self.cfg.dt), self.steps)
         opts = loop_options(self.cfg, s)
+        ctrl, pp = self._sampled(s, controller)
         if controller == "pp_itsmc_robust":
             # Built per sample: it is told the sample's sensors and actuators.
-            probe = ClosedLoop(self.pp, self.reference, effects, **opts)
-            ctrl = PpItsmcRobust(self.arm, **{**self.pp.params(), **robust_options(self.cfg, s, probe)})
+            probe = ClosedLoop(pp, self.reference, effects, **opts)
+            ctrl = PpItsmcRobust(self.arm, **{**pp.params(), **robust_options(self.cfg, s, probe),
+                                              **self._path_values(s, controller)})
             return ClosedLoop(ctrl, self.reference, effects, **opts)
-        return ClosedLoop(self.ctrl[controller], self.reference, effects, **opts)
+        if ctrl is None:  # pragma: no cover - Setup builds every controller the sweep runs
+            raise KeyError(f"controller {controller!r} is not one of this sweep's")
+        return ClosedLoop(ctrl, self.reference, effects, **opts)
 
 
 def controllers(cfg: SweepConfig) -> tuple[str, ...]:

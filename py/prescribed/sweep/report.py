@@ -269,7 +269,7 @@ def render_readme(res: Any) -> str:
     lines += ["## Parameters", "",
               "| parameter | distribution | unit | meaning | summary column(s) |", "|---|---|---|---|---|"]
     for p in cfg.params:
-        info = PARAMETERS[p.name]
+        info = p.info
         cols = param_columns(p, cfg.n)
         ctxt = ", ".join(f"`{c}`" for c in cols) if len(cols) <= 3 else f"`{cols[0]}` … `{cols[-1]}`"
         src = "" if p.given else " (default)"

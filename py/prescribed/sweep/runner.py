@@ -130,25 +130,28 @@ def _run_shard(cfg: SweepConfig, shard: int, mode: str, nthread: int) -> dict[st
     setup = plants.Setup(cfg)
     samples = [draw_sample(cfg, i) for i in rng]
     models = [plants.build_model(cfg, s) for s in samples]
-    sim_models, loops, sample_idx, ctrl = [], [], [], []
+    sim_models, loops, sample_idx, ctrl, envelopes = [], [], [], [], []
     params = np.array([[v for v in s.row(cfg).values()] for s in samples], dtype=float)
     prow = []
     for k, (s, m) in enumerate(zip(samples, models)):
+        env = setup.envelope(s)  # the sample's psi(t): every controller is judged on it
         for c in cfg.controllers:
             sim_models.append(m)
             loops.append(setup.loop(s, c))
             sample_idx.append(s.index)
             ctrl.append(c)
+            envelopes.append(env)
             prow.append(k)
     t_build = time.perf_counter() - t0
     nsim = len(loops)
     t1 = time.perf_counter()
     if mode == "batch":
-        res = [run_batch(sim_models, loops, list(range(nsim)), setup.q0, setup.qd0, cfg.steps, setup.pp,
+        envelope = setup.pp if all(e is setup.pp for e in envelopes) else envelopes
+        res = [run_batch(sim_models, loops, list(range(nsim)), setup.q0, setup.qd0, cfg.steps, envelope,
                          cfg.transient, chunk=cfg.chunk, nthread=nthread)]
     else:
-        res = [run_batch([m], [lp], [0], setup.q0, setup.qd0, cfg.steps, setup.pp, cfg.transient,
-                         chunk=cfg.chunk, nthread=1) for m, lp in zip(sim_models, loops)]
+        res = [run_batch([m], [lp], [0], setup.q0, setup.qd0, cfg.steps, env, cfg.transient,
+                         chunk=cfg.chunk, nthread=1) for m, lp, env in zip(sim_models, loops, envelopes)]
     t_step = time.perf_counter() - t1
     widen = _widening(res, ctrl, loops, cfg.n)
     for r, (peak, ret, bound) in zip(res, widen):
@@ -424,8 +427,9 @@ def _write_worst(out: Path, cfg: SweepConfig, summary: dict[str, np.ndarray]) ->
             with _SHARD_LOCK:
                 plant = MujocoPlant(plants.build_model(cfg, s))
                 loop = setup.loop(s, keys[label])
+                pp = setup.envelope(s)
                 ep = run_episode_fast(plant, loop, cfg.steps, setup.q0, setup.qd0, setup.reference,
-                                      setup.pp.psi, label, setup.pp, cfg.transient)
+                                      pp.psi, label, pp, cfg.transient)
             stem = f"{keys[label]}-sample-{i:05d}"
             rio.atomic_write_csv(wd / f"{stem}.csv", ep.columns, ep.data)
             rio.atomic_write_text(wd / f"sample-{i:05d}.xml", plants.sample_mjcf(cfg, i))

@@ -2,7 +2,8 @@
 
 Each parameter of sample ``i`` is drawn from its own stream,
 ``Generator(PCG64(SeedSequence(seed, spawn_key=(i, pid))))`` with ``pid``
-the parameter's fixed stream number (:data:`prescribed.sweep.config.PARAMETERS`),
+the parameter's fixed stream number (:data:`prescribed.sweep.config.PARAMETERS`;
+for an experiment key sampled by path, a number fixed by the path),
 so a sample never depends on the samples before it, on how the sweep is cut
 into shards, or on which other parameters the file varies. ``grid``
 parameters take their point ``i mod G`` of the Cartesian product of every
@@ -22,7 +23,7 @@ from typing import Iterable
 
 import numpy as np
 
-from .config import NOISE_STREAM, PARAMETERS, ParamSpec, SweepConfig, param_columns
+from .config import NOISE_STREAM, ParamSpec, SweepConfig, param_columns
 
 __all__ = ["Sample", "draw_index", "draw_sample", "draw_samples", "noise_seed"]
 
@@ -92,7 +93,7 @@ def draw_index(cfg: SweepConfig, i: int) -> int:
 
 
 def _draw(p: ParamSpec, rng: np.random.Generator, digit: int | None) -> np.ndarray:
-    info = PARAMETERS[p.name]
+    info = p.info
     w = p.width
     if p.dist == "fixed":
         return np.array(p.value, dtype=float)
@@ -137,9 +138,9 @@ def draw_sample(cfg: SweepConfig, i: int) -> Sample:
     j = draw_index(cfg, i)
     values = {}
     for p in cfg.params:
-        rng = None if p.dist in ("fixed", "grid") else _rng(cfg.seed, j, PARAMETERS[p.name].pid)
+        rng = None if p.dist in ("fixed", "grid") else _rng(cfg.seed, j, p.info.pid)
         v = _draw(p, rng, digits.get(p.name))  # type: ignore[arg-type]
-        if not all(PARAMETERS[p.name].in_domain(float(x)) for x in v):  # pragma: no cover
+        if not all(p.info.in_domain(float(x)) for x in v):  # pragma: no cover
             raise ValueError(f"sample {i}: {p.name} = {v} left its domain")
         values[p.name] = v
     return Sample(i, values, noise_seed(cfg.seed, j))

@@ -31,6 +31,7 @@ from pydantic import (
     ConfigDict,
     Field,
     ValidationError,
+    TypeAdapter,
     ValidationInfo,
     create_model,
     field_validator,
@@ -150,10 +151,13 @@ class ParamSpec:
     mean: tuple[float, ...] = ()
     std: tuple[float, ...] = ()
     values: tuple[float, ...] = ()  # grid / choice points (scalars)
+    #: An experiment key sampled by its dotted path (``pp_itsmc.mu``): its
+    #: :class:`ParamInfo`, made for this sweep (None: a named parameter).
+    path_info: Optional[ParamInfo] = None
 
     @property
     def info(self) -> ParamInfo:
-        return PARAMETERS[self.name]
+        return self.path_info if self.path_info is not None else PARAMETERS[self.name]
 
     @property
     def varied(self) -> bool:
@@ -402,8 +406,9 @@ def _param_spec(info: ParamInfo) -> Callable[[_Dist, ValidationInfo], ParamSpec]
                        "per-joint parameters", "independent")
         fields, w = d.resolve(r)
         dist: str = d.dist  # type: ignore[attr-defined]  # each subclass's tag
+        path_info = info if info.name not in PARAMETERS else None
         if n is None:  # no arm yet: the shape is checked once the experiment is known
-            return ParamSpec(info.name, dist, w, False, True, **fields)
+            return ParamSpec(info.name, dist, w, False, True, **fields, path_info=path_info)
         full, shared = full_width(info, n), info.shared_width
         if w == 1 or (info.per == "link3" and w == 3):
             width = full if indep else shared
@@ -418,9 +423,21 @@ def _param_spec(info: ParamInfo) -> Callable[[_Dist, ValidationInfo], ParamSpec]
         for key in ("value", "low", "high", "mean", "std"):
             if key in fields:
                 fields[key] = _bcast(fields[key], width)
-        return ParamSpec(info.name, dist, width, independent, True, **fields)
+        return ParamSpec(info.name, dist, width, independent, True, **fields, path_info=path_info)
 
     return check
+
+
+def path_param(info: ParamInfo, raw: Any, n: int) -> ParamSpec:
+    """The distribution ``raw`` of an experiment key sampled by path
+    (:func:`prescribed.sweep.config.path_info` made ``info``), validated as a
+    named parameter's is. Raises :class:`pydantic.ValidationError` with
+    locations relative to the key."""
+    adapter: TypeAdapter[Any] = TypeAdapter(
+        Annotated[Annotated[Distribution, AfterValidator(_param_spec(info))], BeforeValidator(_shorthand)]
+    )
+    spec: ParamSpec = adapter.validate_python(raw, context={"n": n})
+    return spec
 
 
 def _param_field(info: ParamInfo) -> Any:
@@ -515,7 +532,8 @@ def _allowed(path: Sequence[str | int], node: Any) -> str:
         return ("unknown table (allowed: [sweep], [params], [report]; the gains, path and plant belong "
                 "in the experiment file that sweep.experiment names)")
     if list(path) == ["params"]:
-        return f"unknown parameter (allowed: {', '.join(PARAMETERS)})"
+        return (f"unknown parameter (allowed: {', '.join(PARAMETERS)}; or a controller's key by its "
+                "path, as a table: [params.pp_itsmc] mu = {...})")
     if list(path) == ["sweep"]:
         return f"unknown key (allowed: {', '.join(sorted(SweepTable.model_fields))})"
     if list(path) == ["report"]:
