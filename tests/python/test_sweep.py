@@ -354,6 +354,7 @@ def test_paired_grid_parameters_share_the_random_draws(tmp_path):
     parameter and the plant block still change them; a paired name that is
     not a grid parameter is refused with its line."""
     text = textwrap.dedent(f"""\
+        design = "loop"
         [sweep]
         seed = 3
         samples = 24
@@ -385,7 +386,7 @@ def test_paired_grid_parameters_share_the_random_draws(tmp_path):
                      ('paired = ["delay_steps", "delay_steps"]', "named twice")):
         with pytest.raises(SweepConfigError, match=msg) as exc:
             parse_sweep_config(text.replace('paired = ["robust_ablation"]', bad), "bad.toml")
-        assert "line 6" in str(exc.value)
+        assert "line 7" in str(exc.value)  # the paired line (after design = "loop")
 
 
 def test_distributions_stay_in_their_domains(tmp_path):

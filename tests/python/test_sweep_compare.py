@@ -29,6 +29,7 @@ PAPER = ROOT / "py" / "prescribed" / "configs" / "paper.toml"
 def swept(tmp_path_factory):
     d = tmp_path_factory.mktemp("cmp")
     (d / "s.toml").write_text(textwrap.dedent(f"""
+        design = "loop"
         [sweep]
         seed = 3
         samples = 8
@@ -142,13 +143,14 @@ def test_controller_parameters_of_a_sample_reach_the_robust_controller(swept):
 
     cfg, _, _ = swept
     setup = plants.Setup(cfg)
+    defaults = pp.PpItsmcRobust(setup.arm).params()
     for i in range(4):
         s = draw_sample(cfg, i)
-        probe = pp.ClosedLoop(setup.pp, setup.reference, plants.plant_effects(cfg, s), **plants.loop_options(cfg, s))
-        kw = plants.robust_options(cfg, s, probe)
+        kw = setup.told(s, "pp_itsmc_robust", plants.loop_options(cfg, s)).params()
         assert kw["widen_recovery"] == s.scalar("compensator_omega")
         assert kw["delay_prediction"] == int(s.scalar("delay_steps")) and kw["compensator_delay"] == 0
-        assert "phi_cap" not in kw and "plant_gain_min" not in kw  # not named: the controller's default
+        # not named: the controller's defaults
+        assert kw["phi_cap"] == defaults["phi_cap"] and kw["plant_gain_min"] == defaults["plant_gain_min"]
 
 
 def test_paired_ablation_table_counts_lost_and_gained_on_the_same_plants(tmp_path):
@@ -157,6 +159,7 @@ def test_paired_ablation_table_counts_lost_and_gained_on_the_same_plants(tmp_pat
     lost / gained and predicted-infeasible counts are those of summary.csv
     matched plant by plant."""
     (tmp_path / "a.toml").write_text(textwrap.dedent(f"""
+        design = "loop"
         [sweep]
         seed = 5
         samples = 12
@@ -179,12 +182,11 @@ def test_paired_ablation_table_counts_lost_and_gained_on_the_same_plants(tmp_pat
 
     setup = plants.Setup(cfg)
     s0 = draw_sample(cfg, 0)
-    probe = pp.ClosedLoop(setup.pp, setup.reference, plants.plant_effects(cfg, s0), **plants.loop_options(cfg, s0))
-    kw = plants.robust_options(cfg, s0, probe)
-    assert kw["plant_gain_min"] == 0.28
-    assert pp.PpItsmcRobust(setup.arm, **{**setup.pp.params(), **kw}).phi_low == pytest.approx([4.0616] * 3, rel=1e-4)
+    robust = setup.told(s0, "pp_itsmc_robust", plants.loop_options(cfg, s0))
+    assert robust.params()["plant_gain_min"] == 0.28
+    assert pp.PpItsmcRobust(setup.arm, **robust.params()).phi_low == pytest.approx([4.0616] * 3, rel=1e-4)
     s8 = next(draw_sample(cfg, i) for i in range(cfg.samples) if draw_sample(cfg, i).scalar("robust_ablation") == 8)
-    assert plants.robust_options(cfg, s8, probe)["plant_gain_min"] == 1.0  # code 8: the floor off
+    assert setup.told(s8, "pp_itsmc_robust", plants.loop_options(cfg, s8)).params()["plant_gain_min"] == 1.0
     run_sweep(cfg, tmp_path / "out", progress=False, figures=False, report=False)
     compare.write_comparison(tmp_path / "out", tmp_path / "a.toml")
     d = read_summary(tmp_path / "out" / "summary.csv")

@@ -211,6 +211,11 @@ class SweepConfig:
     paired: tuple[str, ...] = ()
     #: ``[model] joints``: the arm's hinges, every other joint of the file locked.
     joints: Optional[tuple[str, ...]] = None
+    #: What the controllers are told: ``"loop"`` (each sample's true loop,
+    #: said explicitly by the file), a ``[design]`` table (one frozen design,
+    #: ``torque_limit = "model"`` resolved), or None (the file runs no
+    #: controller that is told anything).
+    design: Any = None
     experiment: dict = field(default_factory=dict, compare=False, hash=False)
 
     @property
@@ -383,6 +388,43 @@ def _path_params(tables: dict[str, dict[str, Any]], exp: dict[str, Any], control
                     raise where.error(["params", table, key], f"{g(v)}: {msg}") from None
             out.append(spec)
     return out
+
+
+#: Controllers that are told the loop and must be told it explicitly.
+TOLD_CONTROLLERS = ("pp_itsmc_robust",)
+
+
+def _design(design: Any, exp: dict[str, Any], controllers: tuple[str, ...], n: int, where: "_Where",
+            arm_setup: Any) -> Any:
+    """What the sweep's controllers are told: ``design = "loop"`` or a
+    ``[design]`` table, required when a controller that is told the loop
+    runs (never filled from the samples behind the file's back); a table is
+    checked by the experiment's Rust schema."""
+    from .._core import ExperimentConfig
+
+    told = [c for c in controllers if c in TOLD_CONTROLLERS]
+    if design is None:
+        if told:
+            raise where.error(["sweep", "controllers"],
+                              f"{told[0]} runs: say what it is told, `design = \"loop\"` before the first table "
+                              "(each sample's true loop) or a [design] table (one design for every sample: "
+                              "noise_q, noise_qd, encoder_counts, qd_estimator, delay_steps, control_period, "
+                              "torque_limit, plant_gain_min)")
+        return None
+    if design == "loop":
+        return "loop"
+    table = dict(design)
+    if table.get("torque_limit") == "model":
+        limits = [float(x) for x in arm_setup._file_limits(arm_setup.mjcf_path, arm_setup.end_effector,
+                                                          arm_setup.armature, arm_setup.joints)]
+        table["torque_limit"] = limits
+    try:
+        ExperimentConfig.from_toml_str(tomli_w.dumps({**exp, "design": table}), n)
+    except (ValueError, TypeError) as exc:
+        text = str(exc)
+        key = next((k for k in table if f"design.{k}" in text), None)
+        raise where.error(["design", key] if key else ["design"], text.split("`: ", 1)[-1]) from None
+    return table
 
 
 def _default_param(info: ParamInfo, experiment: dict) -> Optional[ParamSpec]:
@@ -582,6 +624,7 @@ def parse_sweep_config(text: str, source: str = "<string>", base_dir: Optional[P
         if spec is not None:
             specs.append(spec)
     specs += _path_params(by_path, exp, tuple(sw.controllers), n, where, doc)
+    design = _design(f.design, exp, tuple(sw.controllers), n, where, arm_setup)
     warnings: list[str] = []
     grid_size = math.prod(len(p.values) for p in specs if p.dist == "grid")
     if grid_size > 1 and sw.samples % grid_size:
@@ -649,6 +692,7 @@ def parse_sweep_config(text: str, source: str = "<string>", base_dir: Optional[P
         map_color=rep.map_color,
         warnings=tuple(warnings),
         paired=tuple(sw.paired),
+        design=design,
         experiment=exp,
     )
 

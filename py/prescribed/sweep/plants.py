@@ -9,8 +9,9 @@
   (:class:`prescribed.PlantEffects`) with the sample's scales;
 - :func:`loop_options`: the :class:`prescribed.ClosedLoop` keywords (noise,
   delay, torque limit, control period, noise seed, encoder, q' estimator);
-- :func:`robust_options`: what ``pp_itsmc_robust`` is told of the loop
-  (sensor figures, delay, torque limit) and the sample's ablation;
+- :func:`robust_keys`: the keys of ``pp_itsmc_robust``'s table a sample sets
+  (cap, compensator, model-error bound, ablation); what it is told of the
+  loop comes from the sweep's ``design`` (:meth:`Setup.told`);
 - :func:`build_model`: the compiled plant, through the plant-building path
   of ``run``, :func:`prescribed.plant.build_plant_model` (MjSpec: the arm's
   MJCF with ``[model] armature`` -> end-effector site -> torque motors ->
@@ -40,7 +41,7 @@ import numpy as np
 import tomli_w
 
 from .. import mjcf, robots
-from .._core import Arm, ClosedLoop, Controller, ExperimentConfig, PlantEffects, PpItsmcRobust
+from .._core import Arm, ClosedLoop, Controller, ExperimentConfig, PlantEffects
 from ..instep import userdata_size
 from ..plant import MujocoPlant, PlantError, build_plant_model
 from ..resources import display_path
@@ -187,37 +188,15 @@ ABLATIONS: tuple[dict[str, Any], ...] = (
 )
 
 
-def robust_options(cfg: SweepConfig, s: Sample, loop: ClosedLoop) -> dict[str, Any]:
-    """What ``pp_itsmc_robust`` is told about the sample's loop (a designer
-    knows the sensors, the latency and the actuators): the largest noise
-    figures of q and q' over the joints, the latency in control periods
-    (the delay, plus the difference estimator's lag 1/(2 pi f_c) + h/2) for
-    the phi cap, the measurement delay in control periods for the saturation
-    compensator, the torque limit; then the sample's ablation. The
-    measurement delay is predicted away (fix 6, ``delay_prediction``, up
-    to its limit of 4 periods); what is not predicted, the compensator's
-    chi is aligned with."""
-    fig = loop.sensor_figures(float(cfg.dt))
-    period = int(s.scalar("control_period"))
-    h = period * float(cfg.dt)
-    lag = int(s.scalar("delay_steps")) / period
-    if QD_ESTIMATORS[int(s.scalar("qd_estimator"))] == "difference":
-        # The estimate lags by the filter's time constant and half a sample.
-        fc = float(tomllib.loads(loop.config_toml())["qd_filter_hz"])
-        lag += (1.0 / (2.0 * math.pi * fc) + 0.5 * h) / h
-    kw: dict[str, Any] = {
-        "sensor_sigma_q": float(np.max(fig["sigma_q"])),
-        "sensor_sigma_qd": float(np.max(fig["sigma_qd"])),
-        "cap_delay": int(math.ceil(lag - 1e-9)),
-    }
-    # The measurement's own age, in control periods: predicted (fix 6); the
-    # rest is what the saturation compensator's chi is aligned with.
-    age = int(round(int(s.scalar("delay_steps")) / period))
-    kw["delay_prediction"] = min(age, PREDICTION_MAX)
-    kw["compensator_delay"] = age - kw["delay_prediction"]
-    lim = s.scalar("torque_limit")
-    if math.isfinite(lim):
-        kw["torque_limit"] = lim
+def robust_keys(cfg: SweepConfig, s: Sample) -> dict[str, Any]:
+    """The keys of ``pp_itsmc_robust``'s table the sample sets through the
+    sweep's named parameters (``compensator_omega``, ``phi_cap``,
+    ``plant_gain_min``, ``robust_ablation``). What it is told of the loop is
+    not here: the sweep's ``design`` says it (``design = "loop"``: each
+    sample's true loop; a ``[design]`` table: one frozen design), and
+    :meth:`prescribed.ExperimentConfig.controller` tells it, the one
+    implementation of telling (``Design::tell``, ``src/design.rs``)."""
+    kw: dict[str, Any] = {}
     if "compensator_omega" in s.values:
         kw["widen_recovery"] = s.scalar("compensator_omega")
     if "phi_cap" in s.values:
@@ -225,13 +204,9 @@ def robust_options(cfg: SweepConfig, s: Sample, loop: ClosedLoop) -> dict[str, A
     if "plant_gain_min" in s.values:
         kw["plant_gain_min"] = s.scalar("plant_gain_min")
     kw.update(ABLATIONS[int(s.scalar("robust_ablation"))])
-    if kw["delay_prediction"] == 0:
-        kw["compensator_delay"] = age
     return kw
 
 
-#: The longest delay ``pp_itsmc_robust`` predicts, control periods.
-PREDICTION_MAX = 4
 
 
 def _plant_kwargs(cfg: SweepConfig, s: Sample) -> dict[str, Any]:
@@ -343,18 +318,37 @@ class Setup:
         self.q0 = q_ref0 + np.asarray(run["q0_offset"], dtype=float)
         self.qd0 = np.asarray(run["qd0"], dtype=float)
 
+    def _experiment_dict(self, s: Sample) -> dict[str, Any]:
+        """The sweep's experiment with the keys it samples by path set to the sample's values."""
+        exp = {k: (dict(v) if isinstance(v, dict) else v) for k, v in self.cfg.experiment.items()}
+        for p in self.cfg.params:
+            if p.path_info is not None:
+                table, key = p.name.split(".", 1)
+                v = s.scalar(p.name)
+                exp[table][key] = int(v) if p.info.integer else v
+        return exp
+
     def experiment(self, s: Sample) -> Optional[ExperimentConfig]:
         """The sample's experiment: the sweep's, with the keys it samples by
         path set to the sample's values (None: it samples none)."""
-        paths = [p for p in self.cfg.params if p.path_info is not None]
-        if not paths:
+        if not any(p.path_info is not None for p in self.cfg.params):
             return None
-        exp = {k: (dict(v) if isinstance(v, dict) else v) for k, v in self.cfg.experiment.items()}
-        for p in paths:
-            table, key = p.name.split(".", 1)
-            v = s.scalar(p.name)
-            exp[table][key] = int(v) if p.info.integer else v
-        return ExperimentConfig.from_toml_str(tomli_w.dumps(exp), self.cfg.n)
+        return ExperimentConfig.from_toml_str(tomli_w.dumps(self._experiment_dict(s)), self.cfg.n)
+
+    def told(self, s: Sample, controller: str, opts: dict[str, Any]) -> Controller:
+        """``controller`` as the sample's experiment builds it when its
+        ``[loop]`` is the sample's true loop and its ``design`` the sweep's:
+        told what the design says, through ``ExperimentConfig.controller``.
+        ``pp_itsmc_robust``'s table is PP-ITSMC's gains and the keys the
+        sample sets (:func:`robust_keys`); its own keys win over telling."""
+        exp = self._experiment_dict(s)
+        exp["loop"] = {k: v for k, v in opts.items() if k != "seed"}
+        exp["design"] = self.cfg.design
+        if controller == "pp_itsmc_robust":
+            _, pp = self._sampled(s, "pp_itsmc")
+            table = {**pp.params(), **robust_keys(self.cfg, s), **self._path_values(s, controller)}
+            exp[controller] = {k: v for k, v in table.items() if v is not None}
+        return ExperimentConfig.from_toml_str(tomli_w.dumps(exp), self.cfg.n).controller(controller, self.arm)
 
     def _sampled(self, s: Sample, controller: str) -> tuple[Optional[Controller], Any]:
         """The controller of the sample and the PP-ITSMC it builds on: the
@@ -387,13 +381,10 @@ class Setup:
         if self.tabulate_effects:
             effects = effects.tabulated(float(self.cfg.dt), self.steps)
         opts = loop_options(self.cfg, s)
-        ctrl, pp = self._sampled(s, controller)
-        if controller == "pp_itsmc_robust":
-            # Built per sample: it is told the sample's sensors and actuators.
-            probe = ClosedLoop(pp, self.reference, effects, **opts)
-            ctrl = PpItsmcRobust(self.arm, **{**pp.params(), **robust_options(self.cfg, s, probe),
-                                              **self._path_values(s, controller)})
-            return ClosedLoop(ctrl, self.reference, effects, **opts)
+        if self.cfg.design is not None:
+            ctrl: Optional[Controller] = self.told(s, controller, opts)
+        else:
+            ctrl, _ = self._sampled(s, controller)
         if ctrl is None:  # pragma: no cover - Setup builds every controller the sweep runs
             raise KeyError(f"controller {controller!r} is not one of this sweep's")
         return ClosedLoop(ctrl, self.reference, effects, **opts)

@@ -138,6 +138,19 @@ def _display(p: str) -> str:
     return q.stem if q.parent == CONFIGS_DIR.resolve() else display_path(p)
 
 
+def _told(cfg: SweepConfig) -> list[str]:
+    """What the controllers were told (the sweep's ``design``), as the README says it."""
+    if cfg.design is None:
+        return []
+    if cfg.design == "loop":
+        return ["**What the controllers were told:** each run's true loop (`design = \"loop\"`: its noise "
+                "figures, delay, encoder, q' estimator, control period and torque limit). A controller told "
+                "the loop it is scored on gives **in-sample** counts.", ""]
+    items = ", ".join(f"`{k} = {v!r}`" for k, v in cfg.design.items())
+    return [f"**What the controllers were told:** one frozen design for every run (`[design]`: {items}), "
+            "whatever each run's true loop.", ""]
+
+
 def render_readme(res: Any) -> str:
     cfg: SweepConfig = res.config
     s = res.summary
@@ -157,6 +170,7 @@ def render_readme(res: Any) -> str:
         "±ψ(t) on every joint at every step (envelope ratio max|e|/ψ < 1; ψ is PP-ITSMC's performance "
         "function, also used to judge ITSMC, which does not enforce it).",
         "",
+        *_told(cfg),
         "## Headline numbers",
         "",
     ]

@@ -489,6 +489,10 @@ class SweepFile(_Table):
     sweep: SweepTable
     params: Params = Field(default_factory=Params)  # type: ignore[valid-type]
     report: ReportTable = ReportTable()
+    #: What the controllers are told, as in an experiment file: ``"loop"``
+    #: (each sample's true loop, said explicitly) or a ``[design]`` table (one
+    #: frozen design for every sample; its keys are checked by the Rust schema).
+    design: Optional[Union[Literal["loop"], dict[str, Any]]] = None
 
 
 # --------------------------------------------------------------------------
@@ -527,10 +531,11 @@ def _document_path(doc: Any, loc: Sequence[str | int]) -> tuple[list[str | int],
 
 def _allowed(path: Sequence[str | int], node: Any) -> str:
     if not path and not isinstance(node, dict):
-        return "unknown top-level key (a sweep file has the tables [sweep], [params], [report])"
+        return ("unknown top-level key (a sweep file has the tables [sweep], [params], [report], [design], "
+                "and `design = \"loop\"`)")
     if not path:
-        return ("unknown table (allowed: [sweep], [params], [report]; the gains, path and plant belong "
-                "in the experiment file that sweep.experiment names)")
+        return ("unknown table (allowed: [sweep], [params], [report], [design]; the gains, path and plant "
+                "belong in the experiment file that sweep.experiment names)")
     if list(path) == ["params"]:
         return (f"unknown parameter (allowed: {', '.join(PARAMETERS)}; or a controller's key by its "
                 "path, as a table: [params.pp_itsmc] mu = {...})")

@@ -1,0 +1,96 @@
+"""What a sweep's controllers are told is the sweep file's own statement
+(issues #18 and #19): ``design = "loop"`` (each sample's true loop, said
+explicitly) or a ``[design]`` table (one frozen design for every sample).
+Never filled from the samples behind the file's back: a sweep that runs
+``pp_itsmc_robust`` without either is refused. A frozen design reaches the
+controller while each sample's true loop reaches the plant."""
+
+from __future__ import annotations
+
+import tomllib
+
+import pytest
+
+from prescribed.resources import CONFIGS_DIR
+from prescribed.sweep import plants
+from prescribed.sweep.config import SweepConfigError, parse_sweep_config
+from prescribed.sweep.runner import run_sweep
+from prescribed.sweep.sampling import draw_sample
+
+PARAMS = """
+[params]
+delay_steps = { dist = "grid", values = [0, 1] }
+noise_q = { dist = "grid", values = [0.0, 1e-6] }
+"""
+
+
+def _sweep(head: str = "", tail: str = "") -> str:
+    return (f"{head}[sweep]\nexperiment = \"{CONFIGS_DIR / 'paper.toml'}\"\nseed = 4\nsamples = 4\n"
+            'controllers = ["pp_itsmc", "pp_itsmc_robust"]\nduration = 0.3\ntransient = 0.1\n'
+            f"{PARAMS}{tail}")
+
+
+def _told(cfg, i: int) -> tuple[dict, dict]:
+    setup = plants.Setup(cfg)
+    s = draw_sample(cfg, i)
+    opts = plants.loop_options(cfg, s)
+    loop = setup.loop(s, "pp_itsmc_robust")
+    return setup.told(s, "pp_itsmc_robust", opts).params(), tomllib.loads(loop.config_toml())
+
+
+def test_a_robust_sweep_must_say_what_it_is_told() -> None:
+    text = _sweep()
+    with pytest.raises(SweepConfigError) as info:
+        parse_sweep_config(text, "s.toml")
+    msg = str(info.value)
+    line = text.splitlines().index('controllers = ["pp_itsmc", "pp_itsmc_robust"]') + 1
+    assert msg.startswith(f"s.toml, line {line}: sweep.controllers: pp_itsmc_robust runs") and 'design = "loop"' in msg
+
+
+def test_design_loop_tells_each_sample_its_true_loop() -> None:
+    cfg = parse_sweep_config(_sweep('design = "loop"\n'), "s.toml")
+    assert cfg.design == "loop"
+    for i in range(4):
+        s = draw_sample(cfg, i)
+        told, loop = _told(cfg, i)
+        assert told["delay_prediction"] == int(s.scalar("delay_steps")) == loop["delay_steps"]
+        assert told["sensor_sigma_q"] == s.scalar("noise_q") == loop["noise_q"]
+
+
+def test_a_frozen_design_reaches_the_controller_and_the_true_loop_the_plant(tmp_path) -> None:
+    """Told 2 ms and the noise of the worst sample, on every sample; each
+    sample's loop keeps its own delay (0 or 1 ms) and noise."""
+    cfg = parse_sweep_config(_sweep(tail="\n[design]\ndelay_steps = 2\nnoise_q = 1e-6\n"), "s.toml")
+    assert cfg.design == {"delay_steps": 2, "noise_q": 1e-6}
+    seen = set()
+    for i in range(4):
+        s = draw_sample(cfg, i)
+        told, loop = _told(cfg, i)
+        assert told["delay_prediction"] == 2 and told["sensor_sigma_q"] == 1e-6
+        assert loop["delay_steps"] == int(s.scalar("delay_steps")) and loop["noise_q"] == s.scalar("noise_q")
+        seen.add(loop["delay_steps"])
+    assert seen == {0, 1}
+    res = run_sweep(cfg, tmp_path / "out", progress=False, figures=False, report=True, threads=1)
+    assert len(res.summary["status"]) == 8
+    readme = (tmp_path / "out" / "README.md").read_text()
+    assert "one frozen design for every run" in readme and "`delay_steps = 2`" in readme
+
+
+def test_the_readme_says_when_the_controller_was_told_the_truth(tmp_path) -> None:
+    cfg = parse_sweep_config(_sweep('design = "loop"\n'), "s.toml")
+    run_sweep(cfg, tmp_path / "out", progress=False, figures=False, report=True, threads=1)
+    readme = (tmp_path / "out" / "README.md").read_text()
+    assert "each run's true loop" in readme and "in-sample" in readme
+
+
+@pytest.mark.parametrize("tail, key, words", [
+    ("\n[design]\ndelay = 2\n", "design", "delay"),
+    ("\n[design]\nseed = 2\n", "design", "seed"),
+    ("\n[design]\nnoise_q = -1.0\n", "design.noise_q", "noise_q"),
+])
+def test_a_bad_design_names_the_file_line_and_key(tail: str, key: str, words: str) -> None:
+    text = _sweep(tail=tail)
+    with pytest.raises(SweepConfigError) as info:
+        parse_sweep_config(text, "s.toml")
+    msg = str(info.value)
+    assert msg.startswith("s.toml, line ") and f": {key}" in msg and words in msg, msg
