@@ -66,7 +66,12 @@ and every controller of the sample is judged on that sample's PP-ITSMC
 support value is checked by the experiment's Rust schema before the run (a
 refused value is an error naming the sweep file, line and key). The loop,
 ``[design]`` and plant keys are not sampled by path yet: they are the named
-parameters below.
+parameters below. An experiment's own ``[loop]`` is each sample's loop
+under the named loop parameters the file names (a loop parameter the file
+does not name takes the experiment's value as its column, or is no column
+when that value is not one number, e.g. per-joint limits); its design
+(``design = "loop"`` or ``[design]``) is the sweep's unless the file states
+one.
 
 Per-link (``mass_scale``, ``inertia_scale``, ``com_shift``) and per-joint
 (``damping``, ``armature``, ``frictionloss``) parameters take one draw shared
@@ -216,6 +221,10 @@ class SweepConfig:
     #: ``torque_limit = "model"`` resolved), or None (the file runs no
     #: controller that is told anything).
     design: Any = None
+    #: The experiment's ``[loop]`` as ClosedLoop keywords (no seed: each
+    #: sample has its own), under the sweep's named loop parameters; empty:
+    #: the experiment states none (the ideal loop).
+    loop_base: dict = field(default_factory=dict)
     experiment: dict = field(default_factory=dict, compare=False, hash=False)
 
     @property
@@ -427,7 +436,57 @@ def _design(design: Any, exp: dict[str, Any], controllers: tuple[str, ...], n: i
     return table
 
 
+def _stated_design(exp: dict[str, Any]) -> Any:
+    """The experiment's own design (``"loop"`` or its table), if it states one."""
+    d = exp.get("design")
+    return None if d is None else d
+
+
+def _loop_base(exp: dict[str, Any], n: int) -> dict[str, Any]:
+    from .._core import ExperimentConfig
+
+    if "loop" not in exp:
+        return {}
+    opts = dict(ExperimentConfig.from_toml_str(tomli_w.dumps(exp), n).loop_options())
+    opts.pop("seed", None)
+    return opts
+
+
+#: The named loop parameters, and how a stated ``[loop]`` gives each one's
+#: value (None: not representable as the parameter, e.g. a per-joint noise
+#: list; the parameter is then no column and the experiment's value stays).
+def _from_loop(name: str, loop: dict[str, Any]) -> Optional[float]:
+    def scalar(v: Any) -> Optional[float]:
+        if isinstance(v, list):
+            return float(v[0]) if v and all(x == v[0] for x in v) else None
+        return float(v)
+
+    if name in ("noise_q", "noise_qd", "delay_steps", "control_period"):
+        return scalar(loop[name]) if name in loop else None
+    if name == "torque_limit":
+        return math.inf if loop.get("torque_limit") is None else scalar(loop["torque_limit"])
+    if name == "encoder_bits":
+        c = loop.get("encoder_counts")
+        if c is None:
+            return 0.0
+        bits = int(c).bit_length() - 1
+        return float(bits) if 1 << bits == int(c) else None
+    if name == "qd_estimator":
+        codes = {"measured": 0.0, "difference": 1.0, "levant": 2.0}
+        return codes.get(str(loop.get("qd_estimator", "measured")))
+    raise KeyError(name)
+
+
+LOOP_PARAMS = ("noise_q", "noise_qd", "delay_steps", "torque_limit", "control_period", "encoder_bits",
+               "qd_estimator")
+
+
 def _default_param(info: ParamInfo, experiment: dict) -> Optional[ParamSpec]:
+    if info.name in LOOP_PARAMS and "loop" in experiment:
+        v = _from_loop(info.name, experiment["loop"])
+        if v is None:
+            return None
+        return ParamSpec(info.name, "fixed", 1, False, False, value=(v,))
     v = info.default_value(experiment)
     if v is None:
         return None
@@ -521,25 +580,15 @@ def _resolve_file(p: str, base: Path) -> Path:
 
 def _arm_setup(exp_path: Path, where: "_Where") -> Any:
     """The experiment through :meth:`prescribed.Experiment.load` (the one
-    resolution of ``[model]``); a plant or robot that cannot be had becomes
-    a :class:`SweepConfigError` naming the experiment. A sweep sets the loop
-    and what the controllers are told through its own parameters: an
-    experiment with a ``[loop]`` or ``[design]`` is refused rather than
-    silently left out."""
+    resolution of ``[model]``, ``[loop]`` and ``[design]``); a plant or robot
+    that cannot be had becomes a :class:`SweepConfigError` naming the
+    experiment."""
     from ..experiment import Experiment
 
     try:
-        exp = Experiment.load(exp_path)
+        return Experiment.load(exp_path)
     except (PlantError, MjcfError) as exc:
         raise where.error(["sweep", "experiment"], str(exc)) from None
-    plain = tomllib.loads(exp.cfg.to_toml(dof=exp.arm.dof))
-    for table in ("loop", "design"):
-        if table in plain:
-            raise where.error(["sweep", "experiment"],
-                              f"{exp_path} has a [{table}] table; a sweep sets the loop (noise_q, delay_steps, "
-                              "torque_limit, ...) and what pp_itsmc_robust is told through its own [params]: "
-                              f"remove [{table}] from the experiment")
-    return exp
 
 
 def _default_maps(varied: list[str]) -> tuple[tuple[str, str], ...]:
@@ -578,9 +627,14 @@ def parse_sweep_config(text: str, source: str = "<string>", base_dir: Optional[P
     arm_setup = _arm_setup(exp_path, where)
     arm = arm_setup.arm
     exp = tomllib.loads(arm_setup.cfg.to_toml(resolved=True, dof=arm.dof))
-    # The ideal loop and design (checked above) are the sweep's starting point.
-    exp.pop("loop", None)
-    exp.pop("design", None)
+    # The experiment's own [loop] is each sample's loop before the sweep's
+    # named loop parameters (those the file names) change it; its design is
+    # the sweep's unless the sweep file states one. Tables the experiment
+    # does not state (the ideal loop, nothing told) are left out.
+    stated = tomllib.loads(arm_setup.cfg.to_toml(dof=arm.dof))
+    for table in ("loop", "design"):
+        if table not in stated:
+            exp.pop(table, None)
     nominal_toml = arm_setup.nominal_path.read_text() if arm_setup.nominal_path is not None else None
     n = arm.dof
     # Experiment keys by path ([params.pp_itsmc] mu = ...): set aside, checked below.
@@ -624,7 +678,9 @@ def parse_sweep_config(text: str, source: str = "<string>", base_dir: Optional[P
         if spec is not None:
             specs.append(spec)
     specs += _path_params(by_path, exp, tuple(sw.controllers), n, where, doc)
-    design = _design(f.design, exp, tuple(sw.controllers), n, where, arm_setup)
+    design = _design(f.design if f.design is not None else _stated_design(exp), exp, tuple(sw.controllers), n,
+                     where, arm_setup)
+    loop_base = _loop_base(exp, n)
     warnings: list[str] = []
     grid_size = math.prod(len(p.values) for p in specs if p.dist == "grid")
     if grid_size > 1 and sw.samples % grid_size:
@@ -693,6 +749,7 @@ def parse_sweep_config(text: str, source: str = "<string>", base_dir: Optional[P
         warnings=tuple(warnings),
         paired=tuple(sw.paired),
         design=design,
+        loop_base=loop_base,
         experiment=exp,
     )
 

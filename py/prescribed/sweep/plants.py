@@ -148,23 +148,36 @@ def plant_effects(cfg: SweepConfig, s: Sample) -> PlantEffects:
 
 
 def loop_options(cfg: SweepConfig, s: Sample) -> dict[str, Any]:
-    """The ClosedLoop keywords of the sample."""
-    kw: dict[str, Any] = {
-        "noise_q": s.scalar("noise_q"),
-        "noise_qd": s.scalar("noise_qd"),
-        "delay_steps": int(s.scalar("delay_steps")),
-        "control_period": int(s.scalar("control_period")),
-        "seed": int(s.noise_seed),
-    }
-    lim = s.scalar("torque_limit")
-    if math.isfinite(lim):
-        kw["torque_limit"] = lim
-    bits = int(s.scalar("encoder_bits"))
-    if bits > 0:
-        kw["encoder_counts"] = 2**bits
-    est = int(s.scalar("qd_estimator"))
-    if est:
-        kw["qd_estimator"] = QD_ESTIMATORS[est]
+    """The ClosedLoop keywords of the sample: the experiment's ``[loop]``
+    (:attr:`SweepConfig.loop_base`; none: the ideal loop), each named loop
+    parameter the sample has set over it, and the sample's noise seed."""
+    kw: dict[str, Any] = dict(cfg.loop_base)
+    has = s.values.__contains__
+    for name in ("noise_q", "noise_qd"):
+        if has(name):
+            kw[name] = s.scalar(name)
+    for name in ("delay_steps", "control_period"):
+        if has(name):
+            kw[name] = int(s.scalar(name))
+    kw["seed"] = int(s.noise_seed)
+    if has("torque_limit"):
+        lim = s.scalar("torque_limit")
+        if math.isfinite(lim):
+            kw["torque_limit"] = lim
+        else:
+            kw.pop("torque_limit", None)
+    if has("encoder_bits"):
+        bits = int(s.scalar("encoder_bits"))
+        if bits > 0:
+            kw["encoder_counts"] = 2**bits
+        else:
+            kw.pop("encoder_counts", None)
+    if has("qd_estimator"):
+        est = int(s.scalar("qd_estimator"))
+        if est:
+            kw["qd_estimator"] = QD_ESTIMATORS[est]
+        else:
+            kw.pop("qd_estimator", None)
     return kw
 
 
