@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 EXT_STAMP := $(VENV)/.ext-built
 # `make ext MATURIN_PROFILE=fastdev` for quick iteration builds (no LTO).
 MATURIN_PROFILE ?= release
-# (The in-step offsets are compiled from the vendored headers, src/mujoco/headers/:
+# (The in-step offsets are compiled from the vendored headers, src/mujoco/vendor/:
 # the extension does not depend on the venv's mujoco.)
 RUST_SRC := $(shell find src -name '*.rs' -o -name '*.h') src/mujoco/offsets.c build.rs Cargo.toml Cargo.lock
 # CI scratch space: the release wheel, the fresh venvs it is installed into.
@@ -18,7 +18,7 @@ WHEEL_PROFILE ?= release
 # The oldest and the newest MuJoCo 4.x the in-step tests run on with the same
 # release wheel (`make test-mujoco-range`): the newest vendored release.
 MUJOCO_OLDEST ?= 4.0.0
-MUJOCO_NEWEST ?= $(shell ls src/mujoco/headers | grep -E '^[0-9]+\.[0-9]+\.[0-9]+$$' | sort -V | tail -n 1)
+MUJOCO_NEWEST ?= $(shell ls src/mujoco/vendor | grep -E '^[0-9]+\.[0-9]+\.[0-9]+$$' | sort -V | tail -n 1)
 
 .PHONY: reproduce test test-rust test-python stubcheck lint bench long-tests venv ext clean wheel wheel-test test-mujoco-range test-min-deps
 

@@ -1,6 +1,6 @@
 //! With the `python` feature, compile the MuJoCo field-offset table
 //! (src/mujoco/offsets.c) once per vendored MuJoCo release: the headers of
-//! each supported 4.x release live in `src/mujoco/headers/<version>/`
+//! each supported 4.x release live in `src/mujoco/vendor/<version>/`
 //! (Apache-2.0, from the `mujoco-core` wheel; see the README there). Each
 //! build defines `prescribed_mj_table_<mjVERSION_HEADER>`; the generated
 //! `$OUT_DIR/mj_tables.rs` lists them, and `layout.rs` picks the running
@@ -49,7 +49,7 @@ fn vendored(headers: &Path) -> Vec<(i64, PathBuf)> {
         for h in ["mjmodel.h", "mjdata.h", "mjtype.h"] {
             if !entry.path().join("mujoco").join(h).is_file() {
                 fail(&format!(
-                    "{} lacks mujoco/{h} (src/mujoco/headers/vendor.py {name})",
+                    "{} lacks mujoco/{h} (src/mujoco/vendor/vendor.py {name})",
                     entry.path().display()
                 ));
             }
@@ -68,7 +68,7 @@ fn vendored(headers: &Path) -> Vec<(i64, PathBuf)> {
 
 fn main() {
     println!("cargo:rerun-if-changed=src/mujoco/offsets.c");
-    println!("cargo:rerun-if-changed=src/mujoco/headers");
+    println!("cargo:rerun-if-changed=src/mujoco/vendor");
     if std::env::var_os("CARGO_FEATURE_PYTHON").is_none() {
         return;
     }
@@ -76,7 +76,7 @@ fn main() {
     let headers = Path::new(&manifest)
         .join("src")
         .join("mujoco")
-        .join("headers");
+        .join("vendor");
     let releases = vendored(&headers);
     let out = PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"));
     let mut list = String::new();

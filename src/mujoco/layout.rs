@@ -1,6 +1,6 @@
 //! Offsets of `mjModel`/`mjData` fields, one table per vendored MuJoCo
 //! release: build.rs compiles `offsets.c` against each
-//! `src/mujoco/headers/<version>/`. [`table`] picks the running library's
+//! `src/mujoco/vendor/<version>/`. [`table`] picks the running library's
 //! (`mj_version()`); a release without one gets an error, and the Python side
 //! falls back to the Python-driven loop. What is read through a table is
 //! checked against numpy's views before it is trusted (`ClosedLoop.bind`,
@@ -73,7 +73,7 @@ pub fn table(running: i32) -> Result<&'static Table, String> {
                 "the running MuJoCo {} is not among the releases whose struct layout this build \
                  of prescribed knows ({}): the controller cannot run inside MuJoCo's step on it. \
                  The commands run the Python-driven loop instead (the same results, slower); \
-                 supporting {} takes its headers vendored (src/mujoco/headers/vendor.py) and a \
+                 supporting {} takes its headers vendored (src/mujoco/vendor/vendor.py) and a \
                  rebuild",
                 version_string(running),
                 versions().join(", "),

@@ -1,6 +1,6 @@
 // Offsets of the mjModel / mjData fields read by the in-step controller.
 // build.rs compiles this file once per vendored MuJoCo release
-// (src/mujoco/headers/<version>/), with PRESCRIBED_MJ_VERSION set to that
+// (src/mujoco/vendor/<version>/), with PRESCRIBED_MJ_VERSION set to that
 // release's mjVERSION_HEADER; each build defines one table named
 // prescribed_mj_table_<version>. The Rust side (layout.rs) picks the table of
 // the running library's mj_version() and checks it against numpy's views.
