@@ -38,6 +38,7 @@
 use nalgebra::DMatrix;
 
 use super::sgn;
+use super::surface_loop::axpy;
 use crate::error::{rule, Error, Result};
 
 /// The unique solution `(y, sigma)` of `c y + p [y]^(1/2) + q sigma = b`,
@@ -477,83 +478,21 @@ pub fn implicit_surface_loop_matrix_delayed(
     sl: &super::surface_loop::SurfaceLoop,
     phi: f64,
 ) -> DMatrix<f64> {
-    let d = sl.delay;
-    let (a2, a4, h, kp) = (sl.alpha20 * phi, sl.alpha40 * phi * phi, sl.h, sl.kp);
+    let (a2, a4, h, _) = sl.gains(phi);
     let c = 1.0 + h * a2 + h * h * a4;
-    let n = 2 * (d + 1) + 1 + d + 1;
-    let ip = |j: usize| j;
-    let iv = |j: usize| d + 1 + j;
-    let iz = 2 * (d + 1);
-    let ia = |j: usize| iz + j;
-    let ibar = n - 1;
-    let unit = |k: usize| {
-        let mut r = vec![0.0; n];
-        r[k] = 1.0;
-        r
-    };
-    let axpy = |y: &mut Vec<f64>, a: f64, x: &[f64]| {
-        for (yi, xi) in y.iter_mut().zip(x) {
-            *yi += a * xi;
-        }
-    };
-    let (mut p_seen, mut v_seen) = (unit(ip(d)), unit(iv(d)));
-    if sl.predicted {
-        for j in (1..=d).rev() {
-            axpy(&mut v_seen, h, &unit(ia(j)));
-            let v = v_seen.clone();
-            axpy(&mut p_seen, h, &v);
-        }
-    }
-    let mut s = vec![0.0; n];
-    axpy(&mut s, kp, &p_seen);
-    axpy(&mut s, 1.0, &v_seen);
+    let kp = sl.kp;
     // The implicit law's rows.
-    let mut y = vec![0.0; n];
-    axpy(&mut y, 1.0 / c, &s);
-    axpy(&mut y, -h / c, &unit(iz));
-    let mut u = vec![0.0; n];
-    axpy(&mut u, -kp, &v_seen);
-    axpy(&mut u, -1.0 / h, &s);
-    axpy(&mut u, 1.0 / h, &y);
-    let mut m = DMatrix::zeros(n, n);
-    let mut set = |row: usize, r: &[f64]| {
-        for (k, x) in r.iter().enumerate() {
-            m[(row, k)] = *x;
-        }
-    };
-    let mut v_next = unit(iv(0));
-    axpy(&mut v_next, h * sl.plant_gain, &u);
-    let mut p_next = unit(ip(0));
-    axpy(&mut p_next, h, &v_next);
-    set(iv(0), &v_next);
-    set(ip(0), &p_next);
-    for j in 1..=d {
-        set(ip(j), &unit(ip(j - 1)));
-        set(iv(j), &unit(iv(j - 1)));
-    }
-    let mut z_next = unit(iz);
-    axpy(&mut z_next, h * a4, &y);
-    set(iz, &z_next);
-    let beta = if sl.predicted && d > 0 && sl.bandwidth > 0.0 {
-        1.0 - (-sl.bandwidth * h).exp()
-    } else {
-        0.0
-    };
-    let mut bar_next = vec![0.0; n];
-    if beta > 0.0 {
-        axpy(&mut bar_next, 1.0 - beta, &unit(ibar));
-        axpy(&mut bar_next, beta, &u);
-    }
-    set(ibar, &bar_next);
-    if d > 0 {
-        let mut a_new = u.clone();
-        axpy(&mut a_new, -1.0, &bar_next);
-        set(ia(1), &a_new);
-        for j in 2..=d {
-            set(ia(j), &unit(ia(j - 1)));
-        }
-    }
-    m
+    sl.matrix_with(phi, |rows| {
+        let n = rows.s.len();
+        let mut y = vec![0.0; n];
+        axpy(&mut y, 1.0 / c, rows.s);
+        axpy(&mut y, -h / c, rows.zeta);
+        let mut u = vec![0.0; n];
+        axpy(&mut u, -kp, rows.v_seen);
+        axpy(&mut u, -1.0 / h, rows.s);
+        axpy(&mut u, 1.0 / h, &y);
+        (u, y)
+    })
 }
 
 /// Spectral radius of [`implicit_surface_loop_matrix_delayed`].

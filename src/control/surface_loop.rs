@@ -55,13 +55,39 @@ impl SurfaceLoop {
     /// (positions, velocities, the reaching integral, the predictor's stored
     /// high-passed accelerations and its low-pass).
     pub fn matrix(&self, phi: f64) -> DMatrix<f64> {
-        let d = self.delay;
-        let (a2, a4, h, kp) = (
+        let (a2, _, _, kp) = self.gains(phi);
+        // u = -Kp v - a2 s - zeta; zeta' = a4 s.
+        self.matrix_with(phi, |rows| {
+            let mut u = vec![0.0; rows.s.len()];
+            axpy(&mut u, -kp, rows.v_seen);
+            axpy(&mut u, -a2, rows.s);
+            axpy(&mut u, -1.0, rows.zeta);
+            (u, rows.s.to_vec())
+        })
+    }
+
+    /// `(a2, a4, h, Kp)` at `phi`: `a2 = alpha20 phi`, `a4 = alpha40 phi^2`.
+    pub(crate) fn gains(&self, phi: f64) -> (f64, f64, f64, f64) {
+        (
             self.alpha20 * phi,
             self.alpha40 * phi * phi,
             self.h,
             self.kp,
-        );
+        )
+    }
+
+    /// The matrix of [`Self::matrix`] with the reaching law's rows given by
+    /// `law`: from the rows of what the controller sees ([`LawRows`]) it
+    /// returns `(u, x)`, the acceleration asked for and what the reaching
+    /// integral takes in (`zeta' = a4 x`). The plant, the delay line and the
+    /// predictor's rows are the same for every law.
+    pub(crate) fn matrix_with(
+        &self,
+        phi: f64,
+        law: impl FnOnce(LawRows<'_>) -> (Vec<f64>, Vec<f64>),
+    ) -> DMatrix<f64> {
+        let d = self.delay;
+        let (_, a4, h, kp) = self.gains(phi);
         let n = 2 * (d + 1) + 1 + d + 1;
         let ip = |j: usize| j;
         let iv = |j: usize| d + 1 + j;
@@ -72,11 +98,6 @@ impl SurfaceLoop {
             let mut r = vec![0.0; n];
             r[k] = 1.0;
             r
-        };
-        let axpy = |y: &mut Vec<f64>, a: f64, x: &[f64]| {
-            for (yi, xi) in y.iter_mut().zip(x) {
-                *yi += a * xi;
-            }
         };
         // What the controller sees, as rows over the state.
         let (mut p_seen, mut v_seen) = (unit(ip(d)), unit(iv(d)));
@@ -90,10 +111,11 @@ impl SurfaceLoop {
         let mut s = vec![0.0; n];
         axpy(&mut s, kp, &p_seen);
         axpy(&mut s, 1.0, &v_seen);
-        let mut u = vec![0.0; n];
-        axpy(&mut u, -kp, &v_seen);
-        axpy(&mut u, -a2, &s);
-        axpy(&mut u, -1.0, &unit(iz));
+        let (u, x) = law(LawRows {
+            s: &s,
+            v_seen: &v_seen,
+            zeta: &unit(iz),
+        });
         let mut m = DMatrix::zeros(n, n);
         let mut set = |row: usize, r: &[f64]| {
             for (k, x) in r.iter().enumerate() {
@@ -112,7 +134,7 @@ impl SurfaceLoop {
             set(iv(j), &unit(iv(j - 1)));
         }
         let mut z_next = unit(iz);
-        axpy(&mut z_next, h * a4, &s);
+        axpy(&mut z_next, h * a4, &x);
         set(iz, &z_next);
         // The predictor's low-pass and history: abar' = abar + beta (u - abar),
         // a_{k} stored as u - abar'.
@@ -187,6 +209,24 @@ impl SurfaceLoop {
             out.push((s0, hi));
         }
         out
+    }
+}
+
+/// The rows a reaching law of [`SurfaceLoop::matrix_with`] is built from,
+/// each over the loop's state.
+pub(crate) struct LawRows<'a> {
+    /// The surface of what the controller sees, `s = Kp p + v`.
+    pub s: &'a [f64],
+    /// The velocity the controller sees.
+    pub v_seen: &'a [f64],
+    /// The reaching integral zeta.
+    pub zeta: &'a [f64],
+}
+
+/// `y += a x`.
+pub(crate) fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
+    for (yi, xi) in y.iter_mut().zip(x) {
+        *yi += a * xi;
     }
 }
 

@@ -324,31 +324,58 @@ pub struct PyPpItsmcRobust;
 #[pyclass(module = "prescribed._core", name = "PpItsmc", extends = PyController)]
 pub struct PyPpItsmc;
 
+/// A controller subclass's constructor, `Controller(kind, arm, **kw)` under
+/// its own name, and its `from_toml` (the `[kind]` table): one `#[pymethods]`
+/// block per subclass, the same code for each.
+macro_rules! subclass_constructors {
+    ($ty:ident, $kind:literal, $name:literal, $new_doc:literal, $toml_doc:literal) => {
+        #[pymethods]
+        impl $ty {
+            #[doc = $new_doc]
+            #[new]
+            #[pyo3(signature = (arm, **kwargs))]
+            fn new(
+                py: Python<'_>,
+                arm: PyRef<'_, Arm>,
+                kwargs: Option<&Bound<'_, PyDict>>,
+            ) -> PyResult<PyClassInitializer<Self>> {
+                let base = PyController::build(py, $kind, &arm, kwargs, $name)?;
+                Ok(PyClassInitializer::from(base).add_subclass($ty))
+            }
+
+            #[doc = $toml_doc]
+            #[staticmethod]
+            #[pyo3(signature = (path, arm = None))]
+            fn from_toml(
+                py: Python<'_>,
+                path: PathBuf,
+                arm: Option<PyRef<'_, Arm>>,
+            ) -> PyResult<Py<PyAny>> {
+                PyController::from_toml(py, $kind, path, arm)
+            }
+        }
+    };
+}
+pub(crate) use subclass_constructors;
+
+subclass_constructors!(
+    PyItsmc,
+    "itsmc",
+    "Itsmc",
+    " ITSMC on the nominal `arm`; keywords `kp, ki1, ki2, w, delta, gamma` override Table I.",
+    " From the `[itsmc]` table of a TOML file (or its top-level keys)."
+);
+
+subclass_constructors!(
+    PyPpItsmc,
+    "pp_itsmc",
+    "PpItsmc",
+    " PP-ITSMC on the nominal `arm`; keywords `kp, ki1, ki2, w, delta_l, delta_u, mu, psi0, psi_inf, eta, delta_s, alpha10, alpha20, alpha30, alpha40, phi0` override Table I.",
+    " From the `[pp_itsmc]` table of a TOML file (or its top-level keys)."
+);
+
 #[pymethods]
 impl PyItsmc {
-    /// ITSMC on the nominal `arm`; keywords `kp, ki1, ki2, w, delta, gamma` override Table I.
-    #[new]
-    #[pyo3(signature = (arm, **kwargs))]
-    fn new(
-        py: Python<'_>,
-        arm: PyRef<'_, Arm>,
-        kwargs: Option<&Bound<'_, PyDict>>,
-    ) -> PyResult<PyClassInitializer<Self>> {
-        let base = PyController::build(py, "itsmc", &arm, kwargs, "Itsmc")?;
-        Ok(PyClassInitializer::from(base).add_subclass(PyItsmc))
-    }
-
-    /// From the `[itsmc]` table of a TOML file (or its top-level keys).
-    #[staticmethod]
-    #[pyo3(signature = (path, arm = None))]
-    fn from_toml(
-        py: Python<'_>,
-        path: PathBuf,
-        arm: Option<PyRef<'_, Arm>>,
-    ) -> PyResult<Py<PyAny>> {
-        PyController::from_toml(py, "itsmc", path, arm)
-    }
-
     fn __repr__(slf: PyRef<'_, Self>) -> String {
         format!("Itsmc(dof={})", slf.as_super().inner.dof())
     }
@@ -356,29 +383,6 @@ impl PyItsmc {
 
 #[pymethods]
 impl PyPpItsmc {
-    /// PP-ITSMC on the nominal `arm`; keywords `kp, ki1, ki2, w, delta_l, delta_u, mu, psi0, psi_inf, eta, delta_s, alpha10, alpha20, alpha30, alpha40, phi0` override Table I.
-    #[new]
-    #[pyo3(signature = (arm, **kwargs))]
-    fn new(
-        py: Python<'_>,
-        arm: PyRef<'_, Arm>,
-        kwargs: Option<&Bound<'_, PyDict>>,
-    ) -> PyResult<PyClassInitializer<Self>> {
-        let base = PyController::build(py, "pp_itsmc", &arm, kwargs, "PpItsmc")?;
-        Ok(PyClassInitializer::from(base).add_subclass(PyPpItsmc))
-    }
-
-    /// From the `[pp_itsmc]` table of a TOML file (or its top-level keys).
-    #[staticmethod]
-    #[pyo3(signature = (path, arm = None))]
-    fn from_toml(
-        py: Python<'_>,
-        path: PathBuf,
-        arm: Option<PyRef<'_, Arm>>,
-    ) -> PyResult<Py<PyAny>> {
-        PyController::from_toml(py, "pp_itsmc", path, arm)
-    }
-
     /// The super-twisting gain condition: dict with lhs, rhs, holds, message.
     fn gain_condition<'py>(slf: PyRef<'py, Self>, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let g = slf.as_super().pp()?.gain_condition();

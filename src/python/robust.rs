@@ -11,7 +11,7 @@ use pyo3::PyClassInitializer;
 
 use super::arm::Arm;
 use super::arrays::vec_to_py;
-use super::controller::{PyController, PyPpItsmcRobust};
+use super::controller::{subclass_constructors, PyController, PyPpItsmcRobust};
 use super::errors::input_error;
 use crate::control::{AnyController, PpItsmcRobust};
 
@@ -26,31 +26,16 @@ pub(crate) fn robust(c: &PyController) -> PyResult<&PpItsmcRobust> {
     }
 }
 
+subclass_constructors!(
+    PyPpItsmcRobust,
+    "pp_itsmc_robust",
+    "PpItsmcRobust",
+    " Robust PP-ITSMC on the nominal `arm`; keywords: PpItsmc's, and `leakage, phi_cap, cap_delay, dead_band_z, sensor_sigma_q, sensor_sigma_qd, anti_windup, torque_limit, zero_initial_surface, surface_offset_decay, widen_recovery, compensator_delay`.",
+    " From the `[pp_itsmc_robust]` table of a TOML file (or its top-level keys)."
+);
+
 #[pymethods]
 impl PyPpItsmcRobust {
-    /// Robust PP-ITSMC on the nominal `arm`; keywords: PpItsmc's, and `leakage, phi_cap, cap_delay, dead_band_z, sensor_sigma_q, sensor_sigma_qd, anti_windup, torque_limit, zero_initial_surface, surface_offset_decay, widen_recovery, compensator_delay`.
-    #[new]
-    #[pyo3(signature = (arm, **kwargs))]
-    fn new(
-        py: Python<'_>,
-        arm: PyRef<'_, Arm>,
-        kwargs: Option<&Bound<'_, PyDict>>,
-    ) -> PyResult<PyClassInitializer<Self>> {
-        let base = PyController::build(py, "pp_itsmc_robust", &arm, kwargs, "PpItsmcRobust")?;
-        Ok(PyClassInitializer::from(base).add_subclass(PyPpItsmcRobust))
-    }
-
-    /// From the `[pp_itsmc_robust]` table of a TOML file (or its top-level keys).
-    #[staticmethod]
-    #[pyo3(signature = (path, arm = None))]
-    fn from_toml(
-        py: Python<'_>,
-        path: PathBuf,
-        arm: Option<PyRef<'_, Arm>>,
-    ) -> PyResult<Py<PyAny>> {
-        PyController::from_toml(py, "pp_itsmc_robust", path, arm)
-    }
-
     /// The dead band delta_s of each joint (fix 2), (n,).
     #[getter]
     fn dead_band<'py>(
