@@ -371,11 +371,9 @@ pub fn implicit_spectral_radius(
     delay: usize,
     predicted: bool,
 ) -> f64 {
-    implicit_loop_matrix(alpha20, alpha40, x, plant_gain, delay, predicted)
-        .complex_eigenvalues()
-        .iter()
-        .map(|l| l.norm())
-        .fold(0.0, f64::max)
+    super::sampled_data::matrix_spectral_radius(&implicit_loop_matrix(
+        alpha20, alpha40, x, plant_gain, delay, predicted,
+    ))
 }
 
 /// The linear part of the loop with the disturbance estimate (I13), no
@@ -412,11 +410,9 @@ pub fn estimated_loop_matrix(alpha20: f64, alpha40: f64, x: f64, plant_gain: f64
 
 /// Spectral radius of [`estimated_loop_matrix`].
 pub fn estimated_spectral_radius(alpha20: f64, alpha40: f64, x: f64, plant_gain: f64) -> f64 {
-    estimated_loop_matrix(alpha20, alpha40, x, plant_gain)
-        .complex_eigenvalues()
-        .iter()
-        .map(|l| l.norm())
-        .fold(0.0, f64::max)
+    super::sampled_data::matrix_spectral_radius(&estimated_loop_matrix(
+        alpha20, alpha40, x, plant_gain,
+    ))
 }
 
 /// The delay-free sampled surface loop of [`super::surface_loop`] with the
@@ -460,11 +456,9 @@ pub fn implicit_surface_spectral_radius(
     plant_gain: f64,
     phi: f64,
 ) -> f64 {
-    implicit_surface_loop_matrix(kp, alpha20, alpha40, h, plant_gain, phi)
-        .complex_eigenvalues()
-        .iter()
-        .map(|l| l.norm())
-        .fold(0.0, f64::max)
+    super::sampled_data::matrix_spectral_radius(&implicit_surface_loop_matrix(
+        kp, alpha20, alpha40, h, plant_gain, phi,
+    ))
 }
 
 /// [`implicit_surface_loop_matrix`] with the measurement delay and fix 6's
@@ -500,9 +494,5 @@ pub fn implicit_surface_spectral_radius_delayed(
     sl: &super::surface_loop::SurfaceLoop,
     phi: f64,
 ) -> f64 {
-    implicit_surface_loop_matrix_delayed(sl, phi)
-        .complex_eigenvalues()
-        .iter()
-        .map(|l| l.norm())
-        .fold(0.0, f64::max)
+    super::sampled_data::matrix_spectral_radius(&implicit_surface_loop_matrix_delayed(sl, phi))
 }

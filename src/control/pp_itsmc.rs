@@ -223,11 +223,6 @@ impl Law for PpItsmcLaw {
     }
 
     fn signals_into(&self, _joints: &[SurfaceStaJoint], steps: &[PpStep], out: &mut [f64]) {
-        let n = steps.len();
-        for (i, j) in steps.iter().enumerate() {
-            for (block, x) in j.signals().into_iter().enumerate() {
-                out[block * n + i] = x;
-            }
-        }
+        super::step::blocks_into_with(steps, out, |_, j| j.signals());
     }
 }

@@ -654,10 +654,9 @@ impl Law for RobustLaw {
     }
 
     fn signals_into(&self, _joints: &[RobustJoint], steps: &[JointStep], out: &mut [f64]) {
-        let n = steps.len();
-        for (i, j) in steps.iter().enumerate() {
+        super::step::blocks_into_with(steps, out, |i, j| {
             let g = j.gains;
-            let vals = [
+            [
                 j.s,
                 j.tr.pi1,
                 j.tr.v,
@@ -671,10 +670,7 @@ impl Law for RobustLaw {
                 j.widen,
                 j.saturated,
                 self.delta_s[i],
-            ];
-            for (block, x) in vals.into_iter().enumerate() {
-                out[block * n + i] = x;
-            }
-        }
+            ]
+        });
     }
 }

@@ -66,13 +66,17 @@ pub fn loop_matrix(alpha20: f64, alpha40: f64, x: f64, delay: usize) -> DMatrix<
     a
 }
 
-/// Spectral radius of [`loop_matrix`].
-pub fn spectral_radius(alpha20: f64, alpha40: f64, x: f64, delay: usize) -> f64 {
-    loop_matrix(alpha20, alpha40, x, delay)
-        .complex_eigenvalues()
+/// The spectral radius of `m`: its eigenvalues' largest modulus.
+pub fn matrix_spectral_radius(m: &DMatrix<f64>) -> f64 {
+    m.complex_eigenvalues()
         .iter()
         .map(|l| l.norm())
         .fold(0.0, f64::max)
+}
+
+/// Spectral radius of [`loop_matrix`].
+pub fn spectral_radius(alpha20: f64, alpha40: f64, x: f64, delay: usize) -> f64 {
+    matrix_spectral_radius(&loop_matrix(alpha20, alpha40, x, delay))
 }
 
 /// The critical `x* = phi* h` for a delay of `delay` samples: the smallest

@@ -443,9 +443,20 @@ impl<L: Law> Registered for Shell<L> {
 /// Writes per-joint arrays of `B` values as `B` blocks of n (block-major).
 #[inline]
 pub fn blocks_into<const B: usize>(steps: &[[f64; B]], out: &mut [f64]) {
+    blocks_into_with(steps, out, |_, step| *step);
+}
+
+/// Writes `B` values of each joint's step, `values(i, step)`, as `B` blocks
+/// of n (block-major).
+#[inline]
+pub fn blocks_into_with<T, const B: usize>(
+    steps: &[T],
+    out: &mut [f64],
+    values: impl Fn(usize, &T) -> [f64; B],
+) {
     let n = steps.len();
     for (i, step) in steps.iter().enumerate() {
-        for (b, &x) in step.iter().enumerate() {
+        for (b, x) in values(i, step).into_iter().enumerate() {
             out[b * n + i] = x;
         }
     }

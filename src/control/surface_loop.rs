@@ -163,11 +163,7 @@ impl SurfaceLoop {
 
     /// Spectral radius of [`Self::matrix`].
     pub fn spectral_radius(&self, phi: f64) -> f64 {
-        self.matrix(phi)
-            .complex_eigenvalues()
-            .iter()
-            .map(|l| l.norm())
-            .fold(0.0, f64::max)
+        super::sampled_data::matrix_spectral_radius(&self.matrix(phi))
     }
 
     /// The intervals of phi in `[lo, hi]` where the loop is stable (spectral

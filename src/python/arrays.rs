@@ -306,6 +306,14 @@ pub(crate) fn count(name: &str, obj: &Bound<'_, PyAny>, max: usize) -> PyResult<
     }
 }
 
+/// The `(dt, steps)` of a `tabulated(dt, steps)` call: MuJoCo's grid
+/// `t_0 = 0, t_{k+1} = t_k + dt`, `steps` in `0..=time_grid::MAX_STEPS`.
+pub(crate) fn grid_args(dt: &Bound<'_, PyAny>, steps: &Bound<'_, PyAny>) -> PyResult<(f64, usize)> {
+    let dt = number("dt", dt)?;
+    let steps = count("steps", steps, crate::time_grid::MAX_STEPS)?;
+    Ok((dt, steps))
+}
+
 /// A scalar input that must be a finite number (e.g. the time `t`).
 pub(crate) fn finite_number(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<f64> {
     let x = number(name, obj)?;

@@ -88,8 +88,7 @@ impl PyPlantEffects {
         dt: &Bound<'_, PyAny>,
         steps: &Bound<'_, PyAny>,
     ) -> PyResult<Self> {
-        let dt = super::arrays::number("dt", dt)?;
-        let steps = super::arrays::count("steps", steps, crate::time_grid::MAX_STEPS)?;
+        let (dt, steps) = super::arrays::grid_args(dt, steps)?;
         let inner = py
             .detach(|| self.inner.tabulated(dt, steps))
             .param_err(py)?;

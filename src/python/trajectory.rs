@@ -57,6 +57,42 @@ type Triple2<'py> = (
     Bound<'py, PyArray2<f64>>,
 );
 
+/// The methods every Python trajectory class shares, read through its
+/// `inner` trajectory: `dof`, `reference(t)` and `sample(times)`.
+macro_rules! joint_trajectory_methods {
+    ($ty:ident) => {
+        #[pymethods]
+        impl $ty {
+            /// Number of joints.
+            #[getter]
+            fn dof(&self) -> usize {
+                self.inner.dof()
+            }
+
+            /// (q_d, q_d', q_d'') at time `t`, each (n,).
+            fn reference<'py>(
+                &self,
+                py: Python<'py>,
+                t: &Bound<'py, PyAny>,
+            ) -> PyResult<Triple<'py>> {
+                reference_at(py, self.inner.as_ref(), t)
+            }
+
+            /// (q_d, q_d', q_d'') at every time of `times`, each (N, n).
+            fn sample<'py>(
+                &self,
+                py: Python<'py>,
+                times: &Bound<'py, PyAny>,
+            ) -> PyResult<Triple2<'py>> {
+                sample_rows(py, self.inner.as_ref(), times)
+            }
+        }
+    };
+}
+
+joint_trajectory_methods!(PyIkTrajectory);
+joint_trajectory_methods!(PyReference);
+
 #[pymethods]
 impl PyIkTrajectory {
     #[new]
@@ -82,8 +118,7 @@ impl PyIkTrajectory {
         dt: &Bound<'_, PyAny>,
         steps: &Bound<'_, PyAny>,
     ) -> PyResult<Self> {
-        let dt = super::arrays::number("dt", dt)?;
-        let steps = super::arrays::count("steps", steps, crate::time_grid::MAX_STEPS)?;
+        let (dt, steps) = super::arrays::grid_args(dt, steps)?;
         let table = py
             .detach(|| Tabulated::new(self.inner.clone(), dt, steps))
             .param_err(py)?;
@@ -97,22 +132,6 @@ impl PyIkTrajectory {
     #[getter]
     fn is_tabulated(&self) -> bool {
         self.table.is_some()
-    }
-
-    /// Number of joints.
-    #[getter]
-    fn dof(&self) -> usize {
-        self.inner.dof()
-    }
-
-    /// (q_d, q_d', q_d'') at time `t`, each (n,).
-    fn reference<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Triple<'py>> {
-        reference_at(py, self.inner.as_ref(), t)
-    }
-
-    /// (q_d, q_d', q_d'') at every time of `times`, each (N, n).
-    fn sample<'py>(&self, py: Python<'py>, times: &Bound<'py, PyAny>) -> PyResult<Triple2<'py>> {
-        sample_rows(py, self.inner.as_ref(), times)
     }
 
     /// Desired end-effector positions p(t) of eq. 27 at every time, (N, 3).
@@ -407,8 +426,7 @@ impl PyReference {
         dt: &Bound<'_, PyAny>,
         steps: &Bound<'_, PyAny>,
     ) -> PyResult<Self> {
-        let dt = number("dt", dt)?;
-        let steps = super::arrays::count("steps", steps, crate::time_grid::MAX_STEPS)?;
+        let (dt, steps) = super::arrays::grid_args(dt, steps)?;
         let inner = self.inner.clone();
         let table = if self.python {
             Tabulated::new(inner, dt, steps)
@@ -432,22 +450,6 @@ impl PyReference {
     #[getter]
     fn kind(&self) -> &'static str {
         self.kind
-    }
-
-    /// Number of joints.
-    #[getter]
-    fn dof(&self) -> usize {
-        self.inner.dof()
-    }
-
-    /// (q_d, q_d', q_d'') at time `t`, each (n,).
-    fn reference<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Triple<'py>> {
-        reference_at(py, self.inner.as_ref(), t)
-    }
-
-    /// (q_d, q_d', q_d'') at every time of `times`, each (N, n).
-    fn sample<'py>(&self, py: Python<'py>, times: &Bound<'py, PyAny>) -> PyResult<Triple2<'py>> {
-        sample_rows(py, self.inner.as_ref(), times)
     }
 
     /// Desired end-effector positions at every time, (N, 3): the path for
