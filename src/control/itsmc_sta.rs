@@ -160,10 +160,7 @@ impl Law for ItsmcStaLaw {
     fn work(&self, _n: usize) {}
 
     fn initial(&self, i: usize) -> SurfaceStaJoint {
-        SurfaceStaJoint {
-            phi: self.params.phi0[i],
-            ..Default::default()
-        }
+        SurfaceStaJoint::starting(self.params.phi0[i])
     }
 
     /// The signals of a fresh controller show the initial state: s = 0,
@@ -185,26 +182,13 @@ impl Law for ItsmcStaLaw {
         _work: &mut (),
     ) -> Result<()> {
         for i in 0..acc.len() {
-            let old = prev[i];
-            let i_s = old.i_surface + old.f_surface * x.dt;
-            let i_r = old.i_reach + old.f_reach * x.dt;
-            let phi = old.phi + old.phi_rate * x.dt;
             let e = x.q[i] - x.q_ref[i];
             let de = x.qd[i] - x.qd_ref[i];
-            let s = self.surface.value(e, de, i_s);
-            let g = self.reaching.gains(phi);
-            let u_ar = self.reaching.output(s, &g, i_r);
-            let f_s = self.surface.integrand(e, de);
-            acc[i] = x.qdd_ref[i] - (self.surface.kp * de + f_s) - u_ar;
-            next[i] = SurfaceStaJoint {
-                i_surface: i_s,
-                i_reach: i_r,
-                phi,
-                f_surface: f_s,
-                f_reach: self.reaching.integrand(s, &g),
-                phi_rate: self.reaching.phi_rate(s),
-            };
-            steps[i] = [s, phi, g[0], g[1], g[2], g[3]];
+            let c = prev[i].call(&self.surface, &self.reaching, e, de, x.dt);
+            acc[i] = x.qdd_ref[i] - (self.surface.kp * de + c.f_surface) - c.u_ar;
+            next[i] = c.next;
+            let g = c.gains;
+            steps[i] = [c.s, c.phi, g[0], g[1], g[2], g[3]];
         }
         Ok(())
     }

@@ -145,10 +145,7 @@ impl Law for PpItsmcLaw {
     fn work(&self, _n: usize) {}
 
     fn initial(&self, i: usize) -> SurfaceStaJoint {
-        SurfaceStaJoint {
-            phi: self.params.phi0[i],
-            ..Default::default()
-        }
+        SurfaceStaJoint::starting(self.params.phi0[i])
     }
 
     /// The signals before the first call: the initial state, psi = psi0
@@ -193,27 +190,14 @@ impl Law for PpItsmcLaw {
             let prev = prev[i];
             let step = &mut steps[i];
             let te = step.tr;
-            let i_s = prev.i_surface + prev.f_surface * dt;
-            let i_r = prev.i_reach + prev.f_reach * dt;
-            let phi = prev.phi + prev.phi_rate * dt;
-            let s = self.surface.value(te.pi1, te.dpi1, i_s);
-            let g = self.reaching.gains(phi);
-            let u_ar = self.reaching.output(s, &g, i_r);
+            let c = prev.call(&self.surface, &self.reaching, te.pi1, te.dpi1, dt);
             // rate_without_ddx = Kp pi1' + integrand, with the integrand computed once.
-            let f_s = self.surface.integrand(te.pi1, te.dpi1);
-            let num = te.dxi * te.theta1 + self.surface.kp * te.dpi1 + f_s + u_ar;
+            let num = te.dxi * te.theta1 + self.surface.kp * te.dpi1 + c.f_surface + c.u_ar;
             acc[i] = -(num / te.xi + te.theta2 - x.qdd_ref[i]);
-            step.s = s;
-            step.phi = phi;
-            step.gains = g;
-            next[i] = SurfaceStaJoint {
-                i_surface: i_s,
-                i_reach: i_r,
-                phi,
-                f_surface: f_s,
-                f_reach: self.reaching.integrand(s, &g),
-                phi_rate: self.reaching.phi_rate(s),
-            };
+            step.s = c.s;
+            step.phi = c.phi;
+            step.gains = c.gains;
+            next[i] = c.next;
         }
         Ok(())
     }

@@ -109,3 +109,69 @@ crate::joint_state! {
         phi_rate: f64 = "1/s";
     }
 }
+
+/// One call of an integral terminal surface driven by this reaching law, on
+/// the (possibly transformed) error `x, x'`: what ITSMC-STA and PP-ITSMC
+/// compute alike.
+#[derive(Debug, Clone, Copy)]
+pub struct SurfaceStaCall {
+    /// The sliding variable s (eq. 20).
+    pub s: f64,
+    /// The adaptive gain phi used (eq. 24).
+    pub phi: f64,
+    /// The reaching-law gains of phi (eq. 23).
+    pub gains: [f64; 4],
+    /// The reaching law's output u_ar (eq. 22).
+    pub u_ar: f64,
+    /// The surface integrand `KI1 x + KI2 [x']^w`.
+    pub f_surface: f64,
+    /// The state the next call starts from.
+    pub next: SurfaceStaJoint,
+}
+
+impl SurfaceStaJoint {
+    /// The state before the first call: phi = `phi0`, integrals, integrands
+    /// and phi rate 0.
+    pub fn starting(phi0: f64) -> Self {
+        SurfaceStaJoint {
+            phi: phi0,
+            ..Default::default()
+        }
+    }
+
+    /// This call from the latest call's state `self`: the integrals and phi
+    /// advanced by one forward-Euler step of `dt`, then the surface at
+    /// `(x, x')`, the gains, u_ar and the next state's integrands and phi rate.
+    #[inline]
+    pub fn call(
+        &self,
+        surface: &super::IntegralTerminalSurface,
+        reaching: &AdaptiveSuperTwisting,
+        x: f64,
+        dx: f64,
+        dt: f64,
+    ) -> SurfaceStaCall {
+        let i_s = self.i_surface + self.f_surface * dt;
+        let i_r = self.i_reach + self.f_reach * dt;
+        let phi = self.phi + self.phi_rate * dt;
+        let s = surface.value(x, dx, i_s);
+        let g = reaching.gains(phi);
+        let u_ar = reaching.output(s, &g, i_r);
+        let f_s = surface.integrand(x, dx);
+        SurfaceStaCall {
+            s,
+            phi,
+            gains: g,
+            u_ar,
+            f_surface: f_s,
+            next: SurfaceStaJoint {
+                i_surface: i_s,
+                i_reach: i_r,
+                phi,
+                f_surface: f_s,
+                f_reach: reaching.integrand(s, &g),
+                phi_rate: reaching.phi_rate(s),
+            },
+        }
+    }
+}
