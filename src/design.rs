@@ -23,7 +23,7 @@ use serde::Serialize;
 
 use crate::closed_loop::{LoopConfig, TorqueLimit};
 use crate::control::registry::AnyParams;
-use crate::error::{rule, Error, Result};
+use crate::error::{Error, Result};
 
 /// The word that stands for the robot file's own torque limits.
 pub const MODEL_LIMITS: &str = "model";
@@ -277,49 +277,81 @@ impl DesignSpec {
     }
 }
 
-/// The parameter keys of `pp_itsmc_robust` that [`Design::tell`] fills.
-pub const ROBUST_TOLD_KEYS: [&str; 8] = [
-    "sensor_sigma_q",
-    "sensor_sigma_qd",
-    "cap_delay",
-    "delay_prediction",
-    "compensator_delay",
-    "torque_limit",
-    "plant_gain_min",
-    "design_period",
-];
+/// The figures of a design a controller can be told, computed once from
+/// `[design]` by [`Telling::told`] (each controller's [`Law::tell`] takes
+/// what it needs; `docs/experiment.md`).
+///
+/// [`Law::tell`]: crate::control::step::Law::tell
+#[derive(Debug, Clone, PartialEq)]
+pub struct Told {
+    /// Number of joints.
+    pub n: usize,
+    /// The simulation step, s.
+    pub dt: f64,
+    /// Noise figure of the measured q per joint, rad
+    /// ([`LoopConfig::sensor_figures`]: noise and quantisation).
+    pub sigma_q: Vec<f64>,
+    /// Noise figure of the q' the controller sees per joint, rad/s (the
+    /// estimator's figure).
+    pub sigma_qd: Vec<f64>,
+    /// The measurement delay, simulation steps.
+    pub delay_steps: usize,
+    /// The control period, simulation steps.
+    pub control_period: usize,
+    /// The control period h, s: the period the controller is designed for.
+    pub period: f64,
+    /// The latency in control periods: the delay plus, with the difference
+    /// estimator, its lag `1/(2 pi f_c) + h/2` (not rounded).
+    pub lag: f64,
+    /// The measurement's age, the delay in whole control periods (rounded).
+    pub age: usize,
+    /// The torque limit per joint as told (`inf`: that joint unlimited; a
+    /// single number is given to every joint; a list is as written, its
+    /// length checked by the loop); `None`: no limit told.
+    pub torque_limit: Option<Vec<f64>>,
+    /// The stated bound on the model error (`None`: not stated).
+    pub plant_gain_min: Option<f64>,
+}
 
-impl Design {
-    /// Tells controller parameters `params` of an `n`-joint arm what this
-    /// design states, for simulation step `dt`, s; `given` are the keys the
-    /// file's own table of that controller sets, which are left as written
-    /// (e.g. `delay_prediction = 0` to switch fix 6 off). Only
-    /// `pp_itsmc_robust` reads a design; every other controller is left as
-    /// it is.
-    ///
-    /// For `pp_itsmc_robust` (`docs/pp_itsmc_robust.md`): the largest noise
-    /// figures of q and q' over the joints
-    /// ([`LoopConfig::sensor_figures`]); the latency in control periods for
-    /// the phi cap (the delay, plus the difference estimator's lag
-    /// `1/(2 pi f_c) + h/2`), rounded up; the measurement's age in control
-    /// periods predicted by fix 6 up to its limit, the rest aligned by the
-    /// compensator; the torque limit (one for every joint); the model-error
-    /// bound; the control period as the design period.
-    pub fn tell(&self, params: &mut AnyParams, given: &[String], n: usize, dt: f64) -> Result<()> {
-        let AnyParams::PpItsmcRobust(p) = params else {
-            return Ok(());
-        };
-        if self.told.model_limits {
+/// What one controller is told: the design, the arm's joint count, the
+/// simulation step and the keys the file's own table of that controller
+/// sets (those are left as written). The figures ([`Told`]) are computed
+/// on demand, so a controller that reads no design is never refused for
+/// one.
+#[derive(Debug, Clone, Copy)]
+pub struct Telling<'a> {
+    design: &'a Design,
+    given: &'a [String],
+    n: usize,
+    dt: f64,
+}
+
+impl Telling<'_> {
+    /// Whether parameter `key` is the design's to set (the file's own table
+    /// does not set it).
+    pub fn tells(&self, key: &str) -> bool {
+        !self.given.iter().any(|g| g == key)
+    }
+
+    /// The simulation step, s.
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// The design's figures for this arm and step. Refused while the told
+    /// torque limit is `"model"` (unresolved), or when the told loop is
+    /// invalid for `n` joints.
+    pub fn told(&self) -> Result<Told> {
+        if self.design.told.model_limits {
             return Err(Error::invalid(
                 "design.torque_limit",
                 MODEL_LIMITS,
                 "must be resolved against the plant's file before a controller is built",
             ));
         }
-        let told = &self.told.config;
-        let set = |k: &str| !given.iter().any(|g| g == k);
+        let (n, dt) = (self.n, self.dt);
+        let told = &self.design.told.config;
         let fig = told.sensor_figures(n, dt)?;
-        let max = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
         let period = told.control_period;
         let h = period as f64 * dt;
         let mut lag = told.delay_steps as f64 / period as f64;
@@ -327,52 +359,44 @@ impl Design {
             lag += (1.0 / (2.0 * std::f64::consts::PI * told.qd_filter_hz) + 0.5 * h) / h;
         }
         let age = (told.delay_steps as f64 / period as f64).round() as usize;
-        let predicted = age.min(crate::control::delay_predictor::MAX_DELAY);
-        if set("sensor_sigma_q") {
-            p.sensor_sigma_q = max(&fig.sigma_q);
-        }
-        if set("sensor_sigma_qd") {
-            p.sensor_sigma_qd = max(&fig.sigma_qd);
-        }
-        if set("cap_delay") {
-            p.cap_delay = (lag - 1e-9).ceil().max(0.0) as usize;
-        }
-        if set("delay_prediction") {
-            p.delay_prediction = predicted;
-        }
-        if set("compensator_delay") {
-            p.compensator_delay = age - p.delay_prediction.min(age);
-        }
-        if set("torque_limit") {
-            p.torque_limit = match &told.torque_limit {
-                None => None,
-                Some(TorqueLimit::All(l)) => Some(*l).filter(|l| l.is_finite()),
-                Some(TorqueLimit::PerJoint(v)) => {
-                    let finite: Vec<f64> = v.iter().copied().filter(|l| l.is_finite()).collect();
-                    match finite.first() {
-                        None => None,
-                        Some(&l) if finite.iter().all(|x| *x == l) && finite.len() == v.len() => {
-                            Some(l)
-                        }
-                        _ => {
-                            return Err(Error::invalid(
-                                "design.torque_limit",
-                                format!("{v:?}"),
-                                "pp_itsmc_robust is told one torque limit for every joint; these differ",
-                            ))
-                        }
-                    }
-                }
-            };
-        }
-        if let (Some(b), true) = (self.plant_gain_min, set("plant_gain_min")) {
-            p.plant_gain_min = b;
-        }
-        if set("design_period") {
-            rule::positive("run.dt", dt)?;
-            p.design_period = h;
-        }
-        Ok(())
+        let torque_limit = told.torque_limit.as_ref().map(|l| match l {
+            TorqueLimit::All(l) => vec![*l; n],
+            TorqueLimit::PerJoint(v) => v.clone(),
+        });
+        Ok(Told {
+            n,
+            dt,
+            sigma_q: fig.sigma_q,
+            sigma_qd: fig.sigma_qd,
+            delay_steps: told.delay_steps,
+            control_period: period,
+            period: h,
+            lag,
+            age,
+            torque_limit,
+            plant_gain_min: self.design.plant_gain_min,
+        })
+    }
+}
+
+impl Design {
+    /// Tells controller parameters `params` of an `n`-joint arm what this
+    /// design states, for simulation step `dt`, s; `given` are the keys the
+    /// file's own table of that controller sets, which are left as written
+    /// (e.g. `delay_prediction = 0` to switch fix 6 off). What a controller
+    /// reads, and how, is its own ([`Law::tell`], declared in its module;
+    /// by default nothing): `pp_itsmc_robust` takes the noise figures, the
+    /// latency, the torque limit, the model-error bound and the design
+    /// period ([`crate::control::PpItsmcRobustParams::tell`]).
+    ///
+    /// [`Law::tell`]: crate::control::step::Law::tell
+    pub fn tell(&self, params: &mut AnyParams, given: &[String], n: usize, dt: f64) -> Result<()> {
+        params.tell(&Telling {
+            design: self,
+            given,
+            n,
+            dt,
+        })
     }
 }
 

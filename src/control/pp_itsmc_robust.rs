@@ -307,6 +307,10 @@ impl Law for RobustLaw {
         params.validate(n)
     }
 
+    fn tell(params: &mut PpItsmcRobustParams, telling: &crate::design::Telling<'_>) -> Result<()> {
+        params.tell(telling)
+    }
+
     fn design(model: &SerialChain, params: PpItsmcRobustParams) -> Result<Self> {
         let n = model.dof();
         let p = &params;

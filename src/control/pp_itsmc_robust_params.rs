@@ -5,7 +5,20 @@
 use serde::{Deserialize, Serialize};
 
 use super::params::PpItsmcParams;
+use crate::design::Telling;
 use crate::error::{rule, Error, Result};
+
+/// The parameter keys [`PpItsmcRobustParams::tell`] fills from `[design]`.
+pub const TOLD_KEYS: [&str; 8] = [
+    "sensor_sigma_q",
+    "sensor_sigma_qd",
+    "cap_delay",
+    "delay_prediction",
+    "compensator_delay",
+    "torque_limit",
+    "plant_gain_min",
+    "design_period",
+];
 
 /// PP-ITSMC parameters plus the robust fixes.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -183,6 +196,66 @@ impl PpItsmcRobustParams {
         self.delay_prediction = 0;
         self.plant_gain_min = 1.0;
         self
+    }
+
+    /// What `[design]` tells it ([`crate::design::Design::tell`];
+    /// `docs/pp_itsmc_robust.md`, `docs/experiment.md`), each of
+    /// [`TOLD_KEYS`] unless the file's own table sets it: the largest noise
+    /// figures of q and q' over the joints; the latency in control periods
+    /// for the phi cap (the delay, plus the difference estimator's lag
+    /// `1/(2 pi f_c) + h/2`), rounded up; the measurement's age in control
+    /// periods predicted by fix 6 up to its limit, the rest aligned by the
+    /// compensator; the torque limit (one for every joint: limits that
+    /// differ are refused); the model-error bound; the control period as
+    /// the design period.
+    pub fn tell(&mut self, telling: &Telling<'_>) -> Result<()> {
+        let told = telling.told()?;
+        let max = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
+        let predicted = told.age.min(super::delay_predictor::MAX_DELAY);
+        if telling.tells("sensor_sigma_q") {
+            self.sensor_sigma_q = max(&told.sigma_q);
+        }
+        if telling.tells("sensor_sigma_qd") {
+            self.sensor_sigma_qd = max(&told.sigma_qd);
+        }
+        if telling.tells("cap_delay") {
+            self.cap_delay = (told.lag - 1e-9).ceil().max(0.0) as usize;
+        }
+        if telling.tells("delay_prediction") {
+            self.delay_prediction = predicted;
+        }
+        if telling.tells("compensator_delay") {
+            self.compensator_delay = told.age - self.delay_prediction.min(told.age);
+        }
+        if telling.tells("torque_limit") {
+            self.torque_limit = match &told.torque_limit {
+                None => None,
+                Some(v) => {
+                    let finite: Vec<f64> = v.iter().copied().filter(|l| l.is_finite()).collect();
+                    match finite.first() {
+                        None => None,
+                        Some(&l) if finite.iter().all(|x| *x == l) && finite.len() == v.len() => {
+                            Some(l)
+                        }
+                        _ => {
+                            return Err(Error::invalid(
+                                "design.torque_limit",
+                                format!("{v:?}"),
+                                "pp_itsmc_robust is told one torque limit for every joint; these differ",
+                            ))
+                        }
+                    }
+                }
+            };
+        }
+        if let (Some(b), true) = (told.plant_gain_min, telling.tells("plant_gain_min")) {
+            self.plant_gain_min = b;
+        }
+        if telling.tells("design_period") {
+            rule::positive("run.dt", telling.dt())?;
+            self.design_period = told.period;
+        }
+        Ok(())
     }
 
     /// Checks every rule for an arm of `n` joints; the error names the parameter.

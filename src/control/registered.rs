@@ -10,6 +10,7 @@ use serde::de::DeserializeOwned;
 use serde::Serialize;
 
 use super::Controller;
+use crate::design::Telling;
 use crate::error::Result;
 use crate::model::SerialChain;
 
@@ -26,6 +27,14 @@ pub trait Registered: Controller + Clone + Debug + Sized + 'static {
     /// Checks the parameters for an arm of `n` joints, naming the offending
     /// parameter (the same rules [`Registered::build`] applies).
     fn validate(params: &Self::Params, n: usize) -> Result<()>;
+
+    /// Takes what the experiment's `[design]` tells (the told loop's
+    /// figures, [`Telling::told`]) into the parameters, leaving the keys
+    /// the file's own table sets ([`Telling::tells`]) as written. Declared
+    /// in the controller's own module; by default it reads no design.
+    fn tell(_params: &mut Self::Params, _telling: &Telling<'_>) -> Result<()> {
+        Ok(())
+    }
 
     /// Builds the controller on the nominal `model`, refusing invalid
     /// parameters with a reason.

@@ -11,9 +11,12 @@
 //!   its one "unknown controller" error, which lists what exists.
 //!
 //! Adding a controller touches its own module (the law, its `Params` with
-//! serde and validation, `impl Controller`, `impl Registered`) and one line
-//! of the list; the bindings, the batch runner and the userdata layout follow
-//! from [`Controller::state_len`] and [`Controller::signal_blocks`].
+//! serde and validation, `impl Controller`, `impl Registered`, what it reads
+//! of an experiment's `[design]`, [`Registered::tell`]), its `pub mod` line
+//! in `control/mod.rs` and one line of the list; the bindings, the batch
+//! runner, the userdata layout and the telling of `[design]` follow from
+//! [`Controller::state_len`], [`Controller::signal_blocks`] and
+//! [`AnyParams::tell`].
 //!
 //! After pydantic-core's validator list and tiktoken's registry (refuses
 //! unknown names with the list of known ones).
@@ -25,6 +28,7 @@ use serde::Serialize;
 use super::external::External;
 use super::registered::Registered;
 use super::Controller;
+use crate::design::Telling;
 use crate::error::{Error, Result};
 use crate::model::SerialChain;
 
@@ -142,6 +146,14 @@ macro_rules! controllers {
             pub fn validate(&self, n: usize) -> Result<()> {
                 match self {
                     $(AnyParams::$variant(p) => <$ty as Registered>::validate(p, n),)+
+                }
+            }
+
+            /// Takes what `[design]` tells into the parameters (each
+            /// controller's [`Registered::tell`]).
+            pub fn tell(&mut self, telling: &Telling<'_>) -> Result<()> {
+                match self {
+                    $(AnyParams::$variant(p) => <$ty as Registered>::tell(p, telling),)+
                 }
             }
 

@@ -9,7 +9,8 @@
 //!   [`crate::joint_state!`]) double-buffered: a call fills the next state
 //!   and commits it only on success, so a failed call changes nothing;
 //! - the nominal-model computed torque `tau = RNEA^(q, q', a)` with its
-//!   workspace, and the finiteness checks of the torque and the next state;
+//!   workspace, and the finiteness checks of the torque and the next state
+//!   (a law may then bound what it applies, [`Law::bound_output`]);
 //! - the flat state (`state_into`, a checked `set_state` naming the bad
 //!   field), the signals and the registration.
 //!
@@ -24,6 +25,7 @@ use serde::Serialize;
 
 use super::state::{self, JointState};
 use super::{check_step_inputs, elapsed, indexed_blocks, Controller, Registered};
+use crate::design::Telling;
 use crate::error::{check_finite, Error, Result};
 use crate::model::{SerialChain, Workspace};
 
@@ -73,6 +75,11 @@ pub trait Law: Clone + Debug + Send + Sync + Sized + 'static {
 
     /// Checks the parameters for `n` joints, naming the bad one.
     fn validate(params: &Self::Params, n: usize) -> Result<()>;
+    /// Takes what the experiment's `[design]` tells into the parameters
+    /// ([`Registered::tell`]); by default the law reads no design.
+    fn tell(_params: &mut Self::Params, _telling: &Telling<'_>) -> Result<()> {
+        Ok(())
+    }
     /// The design: the parameters and what is derived from them.
     fn design(model: &SerialChain, params: Self::Params) -> Result<Self>;
     /// The parameters.
@@ -121,6 +128,12 @@ pub trait Law: Clone + Debug + Send + Sync + Sized + 'static {
     ) -> Result<()> {
         Ok(())
     }
+
+    /// The torque the law applies, from the computed torque `tau` (finite,
+    /// the call otherwise accepted): a law told its actuators' limits
+    /// saturates it here. By default the computed torque is applied.
+    #[inline(always)]
+    fn bound_output(&self, _tau: &mut [f64]) {}
 
     /// A value of `step` that must be finite for the call to succeed
     /// (NaN-poisoned sum, see [`JointState::poison`]), and its name.
@@ -325,6 +338,7 @@ impl<L: Law> Controller for Shell<L> {
                 return Err(self.non_finite(i));
             }
         }
+        self.law.bound_output(&mut self.out);
         tau.copy_from_slice(&self.out);
         std::mem::swap(&mut self.joints, &mut self.joints_next);
         std::mem::swap(&mut self.steps, &mut self.steps_next);
@@ -415,6 +429,10 @@ impl<L: Law> Registered for Shell<L> {
 
     fn validate(params: &L::Params, n: usize) -> Result<()> {
         L::validate(params, n)
+    }
+
+    fn tell(params: &mut L::Params, telling: &Telling<'_>) -> Result<()> {
+        L::tell(params, telling)
     }
 
     fn build(model: Arc<SerialChain>, params: L::Params) -> Result<Self> {
