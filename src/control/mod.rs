@@ -32,6 +32,7 @@ pub mod surface_loop;
 pub mod asta_stp;
 pub mod bl_smc;
 pub mod ctc;
+pub mod ctc_aw;
 pub mod itsmc_sta;
 pub mod ppc;
 pub mod step;

@@ -454,4 +454,5 @@ controllers! {
     BlSmc(super::BlSmc),
     Ppc(super::Ppc),
     AstaStp(super::AstaStp),
+    CtcAw(super::ctc_aw::CtcAw),
 }
