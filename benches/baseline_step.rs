@@ -6,11 +6,13 @@
 //! shares), at advancing t; each starts over (reset) when the record runs out.
 //!
 //! `cargo bench --bench baseline_step -- --warm-up-time 1 --measurement-time 2`
+//! (`ctc_aw` unlimited is `ctc`'s law; `ctc_aw_limited` behind 50 N m).
 
 use std::hint::black_box;
 use std::sync::Arc;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use prescribed::control::ctc_aw::{CtcAw, CtcAwParams};
 use prescribed::control::{
     AstaStp, AstaStpParams, BlSmc, BlSmcParams, Controller, Ctc, CtcParams, Itsmc, ItsmcParams,
     ItsmcSta, ItsmcStaParams, PpItsmc, PpItsmcParams, Ppc, PpcParams, Registered,
@@ -102,6 +104,23 @@ fn baselines(c: &mut Criterion) {
         (
             Ctc::NAME,
             Box::new(Ctc::new(arm.clone(), CtcParams::default()).unwrap()),
+        ),
+        (
+            CtcAw::NAME,
+            Box::new(CtcAw::new(arm.clone(), CtcAwParams::default()).unwrap()),
+        ),
+        (
+            "ctc_aw_limited",
+            Box::new(
+                CtcAw::new(
+                    arm.clone(),
+                    CtcAwParams {
+                        torque_limit: Some(prescribed::closed_loop::TorqueLimit::All(50.0)),
+                        ..CtcAwParams::default()
+                    },
+                )
+                .unwrap(),
+            ),
         ),
         (
             ItsmcSta::NAME,
