@@ -94,3 +94,25 @@ def test_a_bad_design_names_the_file_line_and_key(tail: str, key: str, words: st
         parse_sweep_config(text, "s.toml")
     msg = str(info.value)
     assert msg.startswith("s.toml, line ") and f": {key}" in msg and words in msg, msg
+
+
+def test_a_design_the_schema_refuses_is_an_outcome_not_a_crash(tmp_path) -> None:
+    """Told the true 4 ms control period and a model-error bound of 0.28,
+    pp_itsmc_robust has no stable phi (its surface-loop floor is above its
+    cap): the sample is recorded as `design_refused`, with the refusal, not
+    run, never counted as kept; the 1 ms samples run."""
+    text = (f"design = \"loop\"\n[sweep]\nexperiment = \"{CONFIGS_DIR / 'paper.toml'}\"\nseed = 4\nsamples = 2\n"
+            'controllers = ["pp_itsmc", "pp_itsmc_robust"]\nduration = 0.2\ntransient = 0.1\nworst_cases = 2\n'
+            "[params]\ncontrol_period = { dist = \"grid\", values = [1, 4] }\nplant_gain_min = 0.28\n")
+    cfg = parse_sweep_config(text, "s.toml")
+    res = run_sweep(cfg, tmp_path / "out", progress=False, figures=False, report=True, threads=1)
+    d = res.summary
+    robust = d["controller"] == "PP-ITSMC-ROBUST"
+    by_period = {float(p): str(st) for p, st in zip(d["control_period"][robust], d["status"][robust])}
+    assert by_period[4.0] == "design_refused" and by_period[1.0] == "ok"
+    msg = d["message"][robust][d["control_period"][robust] == 4.0][0]
+    assert msg.startswith("design refused: pp_itsmc_robust:") and "plant_gain_min" in msg
+    assert d["envelope_held"][robust][d["control_period"][robust] == 4.0][0] == 0
+    assert set(d["status"][~robust]) == {"ok"}  # PP-ITSMC runs in both samples
+    readme = (tmp_path / "out" / "README.md").read_text()
+    assert "design refused" in readme

@@ -400,7 +400,7 @@ def _path_params(tables: dict[str, dict[str, Any]], exp: dict[str, Any], control
 
 
 #: Controllers that are told the loop and must be told it explicitly.
-TOLD_CONTROLLERS = ("pp_itsmc_robust",)
+TOLD_CONTROLLERS = ("pp_itsmc_robust", "ctc_aw")
 
 
 def _design(design: Any, exp: dict[str, Any], controllers: tuple[str, ...], n: int, where: "_Where",

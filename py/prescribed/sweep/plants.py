@@ -302,6 +302,13 @@ def check_experiment(cfg: SweepConfig, every: float = 0.01) -> None:
     check_reference(model, setup.reference, np.arange(0, setup.steps, k) * float(cfg.dt))
 
 
+class DesignRefused(ValueError):
+    """The experiment's schema refuses to build a controller from what the
+    sweep's design tells it for a sample (e.g. ``plant_gain_min`` leaves no
+    stable phi at the sample's true control period): the sweep records the
+    sample as ``design_refused`` instead of running it."""
+
+
 class Setup:
     """The experiment's controllers, reference and initial state (built once per shard)."""
 
@@ -395,7 +402,10 @@ class Setup:
             effects = effects.tabulated(float(self.cfg.dt), self.steps)
         opts = loop_options(self.cfg, s)
         if self.cfg.design is not None:
-            ctrl: Optional[Controller] = self.told(s, controller, opts)
+            try:
+                ctrl: Optional[Controller] = self.told(s, controller, opts)
+            except ValueError as exc:
+                raise DesignRefused(f"{controller}: {exc}") from exc
         else:
             ctrl, _ = self._sampled(s, controller)
         if ctrl is None:  # pragma: no cover - Setup builds every controller the sweep runs

@@ -185,6 +185,9 @@ def render_readme(res: Any) -> str:
     add("ended ok", lambda t: str(t["ok"]))
     add("envelope exit (controller stopped)", lambda t: str(t["envelope_exit"]))
     add("diverged", lambda t: str(t["diverged"]))
+    if any("design_refused" in stats[lab] for lab in cfg.labels):
+        add("design refused (not run: no controller for what it was told)",
+            lambda t: str(t.get("design_refused", 0)))
     add("worst envelope ratio max|e|/ψ (sample)", lambda t: f"{_g(t['worst_envelope_ratio'])} (#{t.get('worst_sample', '–')})")
     add("median envelope ratio", lambda t: _g(t["median_envelope_ratio"]))
     add("after the transient, max|e|/ψ∞: median / max",

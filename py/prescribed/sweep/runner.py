@@ -24,6 +24,7 @@ every mode, with any number of workers, and after any number of restarts.
 
 from __future__ import annotations
 
+import functools
 import io as _io
 import json
 import math
@@ -130,22 +131,31 @@ def _run_shard(cfg: SweepConfig, shard: int, mode: str, nthread: int) -> dict[st
     setup = plants.Setup(cfg)
     samples = [draw_sample(cfg, i) for i in rng]
     models = [plants.build_model(cfg, s) for s in samples]
-    sim_models, loops, sample_idx, ctrl, envelopes = [], [], [], [], []
+    # Every (sample, controller) in order; a controller whose design the
+    # experiment's schema refuses for the sample (e.g. no stable phi for the
+    # stated model-error bound at the true control period) is not run: its
+    # row is a `design_refused` outcome with the refusal as its message.
+    entries: list[tuple[int, str, int, Any, Any, str]] = []
     params = np.array([[v for v in s.row(cfg).values()] for s in samples], dtype=float)
-    prow = []
     for k, (s, m) in enumerate(zip(samples, models)):
         env = setup.envelope(s)  # the sample's psi(t): every controller is judged on it
         for c in cfg.controllers:
-            sim_models.append(m)
-            loops.append(setup.loop(s, c))
-            sample_idx.append(s.index)
-            ctrl.append(c)
-            envelopes.append(env)
-            prow.append(k)
+            try:
+                lp, why = setup.loop(s, c), ""
+            except plants.DesignRefused as exc:
+                lp, why = None, str(exc)
+            entries.append((s.index, c, k, (m, lp, env) if lp is not None else None, None, why))
+    run_rows = [i for i, e in enumerate(entries) if e[3] is not None]
+    sim_models = [entries[i][3][0] for i in run_rows]
+    loops = [entries[i][3][1] for i in run_rows]
+    envelopes = [entries[i][3][2] for i in run_rows]
+    ctrl = [entries[i][1] for i in run_rows]
     t_build = time.perf_counter() - t0
     nsim = len(loops)
     t1 = time.perf_counter()
-    if mode == "batch":
+    if nsim == 0:
+        res = []
+    elif mode == "batch":
         envelope = setup.pp if all(e is setup.pp for e in envelopes) else envelopes
         res = [run_batch(sim_models, loops, list(range(nsim)), setup.q0, setup.qd0, cfg.steps, envelope,
                          cfg.transient, chunk=cfg.chunk, nthread=nthread)]
@@ -156,18 +166,32 @@ def _run_shard(cfg: SweepConfig, shard: int, mode: str, nthread: int) -> dict[st
     widen = _widening(res, ctrl, loops, cfg.n)
     for r, (peak, ret, bound) in zip(res, widen):
         r.metrics["widen_peak"], r.metrics["widen_return"], r.metrics["widen_bound"] = peak, ret, bound
-    cat = lambda f: np.concatenate([np.asarray(f(r)) for r in res])  # noqa: E731
+    total = len(entries)
+
+    def cat(f: Callable[[Any], Any], fill: Any, dtype: Any, shape: tuple[int, ...] = ()) -> np.ndarray:
+        """One column over every entry: the runs' values, ``fill`` on refused rows."""
+        out = np.full((total, *shape), fill, dtype=dtype)
+        if res:
+            out[run_rows] = np.concatenate([np.asarray(f(r)) for r in res]).reshape(nsim, *shape)
+        return out
+
+    refused = [i for i, e in enumerate(entries) if e[3] is None]
+    status = cat(lambda r: r.status, "design_refused", object)
+    message = cat(lambda r: r.message, "", object)
+    for i in refused:
+        message[i] = f"design refused: {entries[i][5]}"
+    prow = [e[2] for e in entries]
     return {
         "shard": shard,
-        "sample": np.asarray(sample_idx, dtype=np.int64),
-        "controller": np.asarray(ctrl, dtype=str),
-        "status": np.asarray([s for r in res for s in r.status], dtype=str),
-        "message": np.asarray([s for r in res for s in r.message], dtype=str),
-        "t_end": cat(lambda r: r.t_end).astype(float),
-        "exit_joint": cat(lambda r: r.exit_joint).astype(np.int64),
-        "exit_values": cat(lambda r: r.exit_values).reshape(nsim, 3).astype(float),
-        "steps": cat(lambda r: r.steps_done).astype(np.int64),
-        "metrics": {k: cat(lambda r, k=k: r.metrics[k]).reshape(nsim, cfg.n).astype(float) for k in METRICS},
+        "sample": np.asarray([e[0] for e in entries], dtype=np.int64),
+        "controller": np.asarray([e[1] for e in entries], dtype=str),
+        "status": np.asarray(status, dtype=str),
+        "message": np.asarray(message, dtype=str),
+        "t_end": cat(lambda r: r.t_end, 0.0, float),
+        "exit_joint": cat(lambda r: r.exit_joint, 0, np.int64),
+        "exit_values": cat(lambda r: r.exit_values, np.nan, float, (3,)),
+        "steps": cat(lambda r: r.steps_done, 0, np.int64),
+        "metrics": {k: cat(functools.partial(_metric, k), np.nan, float, (cfg.n,)) for k in METRICS},
         "params": params[np.asarray(prow, dtype=np.int64)],
         "meta": {
             "shard": shard,
@@ -218,6 +242,10 @@ def _widening(res: list, ctrl: list[str], loops: list, n: int) -> list[tuple[np.
         out.append((peak, ret, bound))
         k += m
     return out
+
+
+def _metric(name: str, r: Any) -> Any:
+    return r.metrics[name]
 
 
 def _shard_bytes(res: dict[str, Any]) -> bytes:
@@ -401,8 +429,9 @@ def _severity(status: str, held: int) -> int:
 
 def worst_cases(summary: dict[str, np.ndarray], label: str, k: int) -> list[int]:
     """Row indices of the ``k`` worst runs of a controller: diverged, then
-    envelope exits, then the rest, each by envelope ratio (largest first)."""
-    idx = np.flatnonzero(summary["controller"] == label)
+    envelope exits, then the rest, each by envelope ratio (largest first);
+    a ``design_refused`` row was never run and has no log."""
+    idx = np.flatnonzero((summary["controller"] == label) & (summary["status"] != "design_refused"))
     key = []
     for i in idx:
         r = summary["envelope_ratio"][i]

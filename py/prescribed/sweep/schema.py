@@ -66,7 +66,7 @@ CONTROLLER_LABELS = _controllers.labels()
 MAP_COLORS = ("envelope_ratio", "held_fraction")
 FRICTION_MODELS = ("paper", "mujoco")
 #: The tables of a sweep file.
-TABLES = ("sweep", "params", "report")
+TABLES = ("sweep", "params", "report", "design")
 
 
 def fail(message: str, *key: str | int) -> PydanticCustomError:

@@ -6,7 +6,8 @@ Columns, in order:
 - the sampled parameters (:meth:`prescribed.sweep.config.SweepConfig.columns`:
   ``mass_scale`` or ``mass_scale_1..n``, ``com_shift_x..`` ...; every
   parameter, varied or not, so a row alone describes its set-up);
-- ``status``: ``ok``, ``envelope_exit`` or ``diverged``; ``t_end`` (s: the
+- ``status``: ``ok``, ``envelope_exit``, ``diverged``, or ``design_refused``
+  (not run: the sweep's design gives a controller the schema refuses); ``t_end`` (s: the
   exit time, else the last control step's), ``exit_joint`` (1-based, 0 if
   none), ``exit_e``, ``exit_psi``, ``exit_v`` (at an exit, else nan),
   ``steps`` (control steps taken);
@@ -214,6 +215,7 @@ def controller_stats(summary: Mapping[str, np.ndarray], label: str) -> dict[str,
         "ok": int((st == "ok").sum()),
         "envelope_exit": int((st == "envelope_exit").sum()),
         "diverged": int((st == "diverged").sum()),
+        **({"design_refused": int((st == "design_refused").sum())} if (st == "design_refused").any() else {}),
         "held": int(held.sum()),
         "held_fraction": float(held.mean()) if n else math.nan,
         "worst_envelope_ratio": float(np.nanmax(ratio)) if n and np.isfinite(ratio).any() else math.nan,
