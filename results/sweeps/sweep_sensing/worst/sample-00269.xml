@@ -1,13 +1,13 @@
 <!--
-  prescribed sweep "sensing: encoder, q' estimator, control period" (sweep_sensing.toml), sample 250 of 360, seed 12
-  sampled parameters: mass_scale = 1.2424283176647253, com_shift_1_x = -0.0014447151396229962, com_shift_1_y = -9.699774551189924e-05, com_shift_1_z = 0.009630261407295072, com_shift_2_x = 0.0011486153402252089, com_shift_2_y = -0.012472403900010767, com_shift_2_z = 0.004907673550107605, com_shift_3_x = 0.00908017177269601, com_shift_3_y = 0.013154709448765933, com_shift_3_z = 0.006701937411743329, payload_mass = 2.0263548917894116, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 1.171615505119046, disturbance_scale = 2.610853610804703, frequency_scale = 1.269804794531631, noise_q = 0.0, noise_qd = 0.0, delay_steps = 0.0, torque_limit = inf, control_period = 4.0, encoder_bits = 20.0, qd_estimator = 1.0, robust_ablation = 0.0, plant_gain_min = 0.28
+  prescribed sweep "sensing: encoder, q' estimator, control period" (sweep_sensing.toml), sample 269 of 360, seed 12
+  sampled parameters: mass_scale = 0.5076005232215685, com_shift_1_x = -0.002507516547425418, com_shift_1_y = -0.012795961862448156, com_shift_1_z = -0.007936336720859282, com_shift_2_x = -0.0018740177563768379, com_shift_2_y = -0.012170333916556293, com_shift_2_z = -0.004469385838131263, com_shift_3_x = -0.0027346424570257907, com_shift_3_y = 0.00861983825257824, com_shift_3_z = -0.009381930569267323, payload_mass = 1.088245301973056, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 1.7126777270211222, disturbance_scale = 0.5787961078783372, frequency_scale = 0.8471667664307095, noise_q = 0.0, noise_qd = 0.0, delay_steps = 0.0, torque_limit = inf, control_period = 2.0, encoder_bits = 14.0, qd_estimator = 2.0, robust_ablation = 0.0, plant_gain_min = 0.28
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
-       friction_scale = 1.171615505119046
-       disturbance_scale = 2.610853610804703
-       frequency_scale = 1.269804794531631
+       friction_scale = 1.7126777270211222
+       disturbance_scale = 0.5787961078783372
+       frequency_scale = 0.8471667664307095
        
        [friction_model]
        coulomb = [0.01, 0.01, 0.01]
@@ -18,8 +18,8 @@
        frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
        state_gain = [3.0, 2.0, 3.0]
        state_exponent = 0.8
-  loop (not in this file): noise_q = 0.0, noise_qd = 0.0, delay_steps = 0, control_period = 4, seed = 814821083828225, encoder_counts = 1048576, qd_estimator = 'difference'
-  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 250
+  loop (not in this file): noise_q = 0.0, noise_qd = 0.0, delay_steps = 0, control_period = 2, seed = 604461793963557, encoder_counts = 16384, qd_estimator = 'levant'
+  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 269
 -->
 <mujoco model="arm3dof">
   <compiler angle="radian" inertiafromgeom="false" autolimits="false" />
@@ -43,16 +43,16 @@
   <worldbody>
     <geom name="base_plate" size="0.14 0.01" pos="0 0 0.01" type="cylinder" material="base_mat" />
     <body name="link1">
-      <inertial pos="-0.0014447151396229962 -9.699774551189924e-05 0.23463026140729507" mass="24.848566353294505" diaginertia="0.45907726337711596 0.45907726337711596 0.07951541233054242" />
+      <inertial pos="-0.002507516547425418 -0.012795961862448156 0.21706366327914073" mass="10.152010464431369" diaginertia="0.18755839333036955 0.18755839333036955 0.03248643348618038" />
       <joint name="joint1" />
       <geom name="link1_geom" size="0.08 0.225" pos="0 0 0.225" quat="0 1 0 0" type="cylinder" material="link1_mat" />
       <body name="link2" pos="0 0 0.45">
-        <inertial pos="0.3011486153402252 -0.012472403900010767 0.004907673550107605" mass="18.63642476497088" diaginertia="0.0232955309562136 0.5707405084272331 0.5707405084272331" />
+        <inertial pos="0.29812598224362313 -0.012170333916556293 -0.004469385838131263" mass="7.614007848323527" diaginertia="0.009517509810404409 0.233178990354908 0.233178990354908" />
         <joint name="joint2" axis="0 -1 0" />
         <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
         <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
         <body name="link3" pos="0.6 0 0">
-          <inertial pos="0.34987468992857895 0.01131007741830923 0.005762151667028337" mass="14.450638068436664" fullinertia="0.010319162129093347 0.5252270368949534 0.5254502666391362 0.006667367739421866 0.003396827688571553 -0.00015359654776012327" />
+          <inertial pos="0.3507105493908927 0.007098080103698842 -0.007725631590370247" mass="6.16425053418874" fullinertia="0.004206265192259723 0.23651773445700644 0.23650544050979694 0.0023384593130512258 -0.00254520586944204 7.247027540700932e-05" />
           <joint name="joint3" axis="0 -1 0" />
           <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
           <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />

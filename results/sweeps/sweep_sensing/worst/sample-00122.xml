@@ -1,13 +1,13 @@
 <!--
-  prescribed sweep "sensing: encoder, q' estimator, control period" (sweep_sensing.toml), sample 29 of 360, seed 12
-  sampled parameters: mass_scale = 0.7938541435135419, com_shift_1_x = 0.0015880837413257821, com_shift_1_y = 0.005644820819198369, com_shift_1_z = -0.009481614083302479, com_shift_2_x = -0.018899460703482574, com_shift_2_y = 0.0030395840572419695, com_shift_2_z = -0.018791826307599197, com_shift_3_x = -0.0005099469064593334, com_shift_3_y = 0.005158669809516132, com_shift_3_z = 0.0008586362552717647, payload_mass = 2.8923616757611175, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 0.723371624216254, disturbance_scale = 2.5084957644687753, frequency_scale = 1.1171448568958136, noise_q = 0.0, noise_qd = 0.0, delay_steps = 0.0, torque_limit = inf, control_period = 4.0, encoder_bits = 14.0, qd_estimator = 2.0, robust_ablation = 0.0, plant_gain_min = 0.28
+  prescribed sweep "sensing: encoder, q' estimator, control period" (sweep_sensing.toml), sample 122 of 360, seed 12
+  sampled parameters: mass_scale = 1.4448046765040892, com_shift_1_x = 0.003807652568973602, com_shift_1_y = -0.0013313474814941884, com_shift_1_z = -0.00860858386961946, com_shift_2_x = -0.010104217364437278, com_shift_2_y = 0.01446418758717283, com_shift_2_z = 0.010933730102914081, com_shift_3_x = -0.01046569204584614, com_shift_3_y = 0.0009436942329036748, com_shift_3_z = 0.004180964357004364, payload_mass = 4.592284245669271, damping = 0.0, armature = 0.0, frictionloss = 0.0, friction_scale = 1.1046688018304103, disturbance_scale = 2.4919129995905354, frequency_scale = 1.5149003631331486, noise_q = 0.0, noise_qd = 0.0, delay_steps = 0.0, torque_limit = inf, control_period = 2.0, encoder_bits = 0.0, qd_estimator = 2.0, robust_ablation = 0.0, plant_gain_min = 0.28
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
-       friction_scale = 0.723371624216254
-       disturbance_scale = 2.5084957644687753
-       frequency_scale = 1.1171448568958136
+       friction_scale = 1.1046688018304103
+       disturbance_scale = 2.4919129995905354
+       frequency_scale = 1.5149003631331486
        
        [friction_model]
        coulomb = [0.01, 0.01, 0.01]
@@ -18,8 +18,8 @@
        frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
        state_gain = [3.0, 2.0, 3.0]
        state_exponent = 0.8
-  loop (not in this file): noise_q = 0.0, noise_qd = 0.0, delay_steps = 0, control_period = 4, seed = 3626858513340360, encoder_counts = 16384, qd_estimator = 'levant'
-  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 29
+  loop (not in this file): noise_q = 0.0, noise_qd = 0.0, delay_steps = 0, control_period = 2, seed = 225860346646958, qd_estimator = 'levant'
+  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 122
 -->
 <mujoco model="arm3dof">
   <compiler angle="radian" inertiafromgeom="false" autolimits="false" />
@@ -43,16 +43,16 @@
   <worldbody>
     <geom name="base_plate" size="0.14 0.01" pos="0 0 0.01" type="cylinder" material="base_mat" />
     <body name="link1">
-      <inertial pos="0.0015880837413257821 0.005644820819198369 0.21551838591669753" mass="15.877082870270838" diaginertia="0.29332910602825374 0.29332910602825374 0.050806665184866685" />
+      <inertial pos="0.003807652568973602 -0.0013313474814941884 0.21639141613038054" mass="28.896093530081785" diaginertia="0.533855327968261 0.533855327968261 0.0924674992962617" />
       <joint name="joint1" />
       <geom name="link1_geom" size="0.08 0.225" pos="0 0 0.225" quat="0 1 0 0" type="cylinder" material="link1_mat" />
       <body name="link2" pos="0 0 0.45">
-        <inertial pos="0.2811005392965174 0.0030395840572419695 -0.018791826307599197" mass="11.907812152703128" diaginertia="0.01488476519087891 0.3646767471765333 0.3646767471765333" />
+        <inertial pos="0.2898957826355627 0.01446418758717283 0.010933730102914081" mass="21.67207014756134" diaginertia="0.02709008768445167 0.663707148269066 0.663707148269066" />
         <joint name="joint2" axis="0 -1 0" />
         <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
         <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
         <body name="link3" pos="0.6 0 0">
-          <inertial pos="0.3797403743010862 0.003781061801930947 0.0006293399008737132" mass="10.830903110896536" fullinertia="0.006408812341058875 0.4327792447427512 0.4328340980212827 0.003286436355342607 0.0005470118285405525 -9.390216311937022e-06" />
+          <inertial pos="0.3644146609060519 0.0007160872571607223 0.003172569243622364" mass="19.04033101071016" fullinertia="0.01162245461830961 0.7751665568374849 0.7751087462633138 0.0010209590483940196 0.004523280149929873 -1.374900190474557e-05" />
           <joint name="joint3" axis="0 -1 0" />
           <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
           <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />
