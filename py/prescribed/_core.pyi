@@ -31,6 +31,9 @@ __version__: str
 #: The controller table whose envelope group (delta_l, delta_u, mu, psi0, psi_inf) is an experiment's
 #: prescribed performance psi(t), by which every run is judged whatever its controller ("pp_itsmc": Table I).
 ENVELOPE_TABLE: str
+#: A widened envelope counts as back at psi below this widening, W <= WIDEN_RETURNED psi_inf (1e-3):
+#: pp_itsmc_robust's return threshold, and the threshold of the true error's return (online `t_outside`).
+WIDEN_RETURNED: float
 #: The MuJoCo releases whose struct layout is compiled in (vendored headers), e.g. ("4.0.0", ..., "4.2.0"):
 #: the in-step path runs natively on these; on any other the commands run the Python-driven loop.
 MUJOCO_LAYOUTS: tuple[str, ...]
@@ -38,6 +41,7 @@ MUJOCO_LAYOUTS: tuple[str, ...]
 __all__ = [
     "__version__",
     "ENVELOPE_TABLE",
+    "WIDEN_RETURNED",
     "MUJOCO_LAYOUTS",
     "PrescribedError",
     "ParameterError",

@@ -57,6 +57,8 @@ __all__ = [
     "settling_time",
     "envelope_margin",
     "envelope_held",
+    "widened_envelope_margin",
+    "time_outside",
     "chattering",
     "control_energy",
     "peak_torque",
@@ -284,6 +286,61 @@ def envelope_margin(
         if not (math.isfinite(float(d)) and float(d) > 0):
             raise MetricsError(f"{nm} must be finite and > 0, got {d!r}")
     return float(np.min(_margins(a, p, float(delta_l), float(delta_u))))
+
+
+def _widened_margins(e: np.ndarray, psi: np.ndarray, widen: np.ndarray, delta_l: float,
+                     delta_u: float) -> np.ndarray:
+    return np.where(e >= 0, 1.0 - e / (delta_u * psi + widen), 1.0 + e / (delta_l * psi + widen))
+
+
+def _checked_envelope(e: Any, psi: Any, widen: Any, delta_l: float, delta_u: float
+                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    a, p, w = _signal(e, "e"), _signal(psi, "psi"), _signal(widen, "widen")
+    _same_length({"e": a, "psi": p, "widen": w})
+    if not (p > 0).all():
+        k = int(np.flatnonzero(~(p > 0))[0])
+        raise MetricsError(f"psi must be > 0 everywhere, psi[{k}]={p[k]!r}")
+    if not (w >= 0).all():
+        k = int(np.flatnonzero(~(w >= 0))[0])
+        raise MetricsError(f"widen must be >= 0 everywhere, widen[{k}]={w[k]!r}")
+    for nm, d in (("delta_l", delta_l), ("delta_u", delta_u)):
+        if not (math.isfinite(float(d)) and float(d) > 0):
+            raise MetricsError(f"{nm} must be finite and > 0, got {d!r}")
+    return a, p, w
+
+
+def widened_envelope_margin(
+    e: Any, psi: Any, widen: Any, *, delta_l: float = 1.0, delta_u: float = 1.0
+) -> float:
+    """Smallest relative distance of the true error ``e`` to the *widened*
+    envelope ``-delta_l*psi - W < e < delta_u*psi + W`` a controller states
+    (``W = widen``, rad, per sample; ``pp_itsmc_robust``'s fix 5: the true
+    error stays inside psi + W while the compensated one stays inside psi):
+    per sample ``1 - e/(delta_u psi + W)`` where ``e >= 0`` and
+    ``1 + e/(delta_l psi + W)`` where ``e < 0``, the minimum over samples
+    (< 0: the true error left psi + W). With ``W = 0`` it is
+    :func:`envelope_margin` up to rounding. The in-step online metric of the
+    same name (``src/mujoco/online.rs``) has this definition."""
+    a, p, w = _checked_envelope(e, psi, widen, delta_l, delta_u)
+    return float(np.min(_widened_margins(a, p, w, float(delta_l), float(delta_u))))
+
+
+def time_outside(
+    e: Any, t: Any, psi: Any, threshold: float, *, delta_l: float = 1.0, delta_u: float = 1.0
+) -> float:
+    """The last sample time at which the true error ``e`` stood outside psi
+    by ``threshold`` or more (``e >= delta_u psi + threshold`` or
+    ``e <= -(delta_l psi + threshold)``); -1 if never. For a widening
+    controller, with ``threshold = 1e-3 psi_inf`` (its return threshold),
+    the true error is back at psi for good after this time."""
+    tt = _time(t)
+    a, p, _ = _checked_envelope(e, psi, np.zeros_like(tt), delta_l, delta_u)
+    _same_length({"e": a, "t": tt})
+    th = float(threshold)
+    if not (math.isfinite(th) and th >= 0):
+        raise MetricsError(f"threshold must be finite and >= 0, got {threshold!r}")
+    out = _widened_margins(a, p, np.full_like(p, th), float(delta_l), float(delta_u)) <= 0
+    return float(tt[np.flatnonzero(out)[-1]]) if out.any() else -1.0
 
 
 def envelope_held(

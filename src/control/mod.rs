@@ -164,6 +164,14 @@ pub trait Controller: Send {
     /// Names of the logged signals, e.g. `s1`, `pi1_1`, `phi3`.
     fn signal_names(&self) -> Vec<String>;
 
+    /// The widening W_i (rad) of the envelope the latest call states,
+    /// ψ̃ = ψ + W (fix 5 of `pp_itsmc_robust`: the true error stays inside
+    /// ψ̃ while the compensated one stays inside ψ), into `out` (n values);
+    /// `false`, `out` untouched, for a law that never widens its envelope.
+    fn widening_into(&self, _out: &mut [f64]) -> bool {
+        false
+    }
+
     /// The signal blocks, each one value per joint, in the order of
     /// [`Self::signal_names`]: `["s"]` for ITSMC, `["s", "pi1", "v", "psi",
     /// "xi", "phi", "alpha1", "alpha2", "alpha3", "alpha4"]` for PP-ITSMC.

@@ -634,4 +634,12 @@ impl Law for RobustLaw {
         let k = SIGNAL_BLOCKS.len() - 1;
         out[k * n..(k + 1) * n].copy_from_slice(self.dead_band.delta_s());
     }
+
+    /// W_i = w_i ψ∞,i (fix 5): the state keeps the widening relative to ψ∞.
+    fn widening_into(&self, joints: &[RobustJoint], out: &mut [f64]) -> bool {
+        for ((w, j), psi_inf) in out.iter_mut().zip(joints).zip(&self.params.psi_inf) {
+            *w = j.widen * psi_inf;
+        }
+        true
+    }
 }

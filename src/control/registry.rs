@@ -279,6 +279,10 @@ macro_rules! controllers {
                 controllers!(@forward [$($variant),+] self, c => c.signal_names())
             }
 
+            fn widening_into(&self, out: &mut [f64]) -> bool {
+                controllers!(@forward [$($variant),+] self, c => c.widening_into(out))
+            }
+
             fn signal_blocks(&self) -> &'static [&'static str] {
                 controllers!(@forward [$($variant),+] self, c => c.signal_blocks())
             }

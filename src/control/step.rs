@@ -161,6 +161,12 @@ pub trait Law: Clone + Debug + Send + Sync + Sized + 'static {
     fn signals_into(&self, _joints: &[Self::Joint], steps: &[Self::Step], out: &mut [f64]) {
         values_into(steps, out);
     }
+
+    /// The envelope widening W_i (rad) the latest call's state `joints`
+    /// states ([`Controller::widening_into`]); by default none.
+    fn widening_into(&self, _joints: &[Self::Joint], _out: &mut [f64]) -> bool {
+        false
+    }
 }
 
 /// One joint's values of a call ([`Law::Step`]) as numbers, one per signal
@@ -502,6 +508,10 @@ impl<L: Law> Controller for Shell<L> {
 
     fn signals_into(&self, out: &mut [f64]) {
         self.law.signals_into(&self.joints, &self.steps, out);
+    }
+
+    fn widening_into(&self, out: &mut [f64]) -> bool {
+        self.law.widening_into(&self.joints, out)
     }
 }
 

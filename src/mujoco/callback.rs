@@ -186,6 +186,7 @@ struct Cache {
     qd: Vec<f64>,
     e: Vec<f64>,
     psi: Vec<PsiValue>,
+    widen: Vec<f64>,
 }
 
 thread_local! {
@@ -199,6 +200,7 @@ thread_local! {
         qd: Vec::new(),
         e: Vec::new(),
         psi: Vec::new(),
+        widen: Vec::new(),
     }) };
 }
 
@@ -299,6 +301,7 @@ fn refill(cache: &mut Cache, gen: u64) {
     cache.q = vec![0.0; n];
     cache.qd = vec![0.0; n];
     cache.e = vec![0.0; n];
+    cache.widen = vec![0.0; n];
     cache.psi = vec![
         PsiValue {
             psi: 1.0,
@@ -322,6 +325,7 @@ unsafe fn step_one(cache: &mut Cache, io: &StepIo) -> Call {
         qd,
         e,
         psi,
+        widen,
         ..
     } = cache;
     let Some(reg) = registry.as_deref() else {
@@ -414,14 +418,22 @@ unsafe fn step_one(cache: &mut Cache, io: &StepIo) -> Call {
                     e[i] = q[i] - q_ref[i];
                     psi[i] = slot_cfg.psi[i].eval_decay(decay);
                 }
+                // The widened envelope the controller states at this call
+                // (none: W = 0), judged on the true error.
+                if !loop_.controller().widening_into(widen) {
+                    widen.fill(0.0);
+                }
                 online::record(
                     &mut ud[lay.metrics..lay.total],
                     &reg.settings,
-                    t,
-                    e,
-                    psi,
-                    &slot_cfg.band,
-                    tau,
+                    &online::Sample {
+                        t,
+                        e,
+                        psi,
+                        band: &slot_cfg.band,
+                        widen,
+                        tau,
+                    },
                 );
                 ud[slot::CALLS] = calls + 1.0;
             }

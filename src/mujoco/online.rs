@@ -3,7 +3,15 @@
 //! `prescribed.metrics` (py/prescribed/metrics.py), over the same samples
 //! (one per control step: t_k, e_k = q_k - q_d(t_k), tau_k); the tests check
 //! both agree on a logged episode.
+//!
+//! Two fields judge a controller that widens its envelope (issue #19,
+//! point 3) on the *true* error: the margin against the widened envelope
+//! ψ̃ = ψ + W it states at each call (−δl ψ − W < e < δu ψ + W, W = 0 for a
+//! law that never widens), and the last time the true error stood outside
+//! ψ itself by more than the return threshold
+//! ([`crate::control::pp_itsmc_robust::WIDEN_RETURNED`] ψ∞).
 
+use crate::control::pp_itsmc_robust::WIDEN_RETURNED;
 use crate::performance::PsiValue;
 
 /// Per-joint accumulator fields.
@@ -28,6 +36,8 @@ mod f {
         PEAK_TAU,
         PREV_TAU,
         BAND,
+        MIN_MARGIN_WIDENED,
+        T_OUTSIDE,
     }
 }
 
@@ -60,17 +70,47 @@ pub struct MetricSettings {
     pub delta_u: f64,
 }
 
-/// Adds one sample. `band` is the settling band (psi_inf) per joint.
-#[allow(clippy::too_many_arguments)]
-pub fn record(
-    acc: &mut [f64],
-    settings: &MetricSettings,
-    t: f64,
-    e: &[f64],
-    psi: &[PsiValue],
-    band: &[f64],
-    tau: &[f64],
-) {
+/// One control step's sample: the true error, the envelope it is judged
+/// by, the widening the controller stated and the torque.
+#[derive(Debug, Clone, Copy)]
+pub struct Sample<'a> {
+    /// Time, s.
+    pub t: f64,
+    /// True tracking error q - q_d per joint.
+    pub e: &'a [f64],
+    /// psi(t) per joint.
+    pub psi: &'a [PsiValue],
+    /// The settling band (psi_inf) per joint.
+    pub band: &'a [f64],
+    /// The widening W (rad) the controller states at this call, per joint
+    /// (0 for a law that never widens).
+    pub widen: &'a [f64],
+    /// The applied torque.
+    pub tau: &'a [f64],
+}
+
+/// The margin of `e` inside (−δl b, δu b) for the bound `b` (1 on the centre
+/// line, 0 on the edge, negative outside), with `b = ψ` or `b = ψ + W` on
+/// each side.
+#[inline]
+fn margin(e: f64, lower: f64, upper: f64) -> f64 {
+    if e >= 0.0 {
+        1.0 - e / upper
+    } else {
+        1.0 + e / lower
+    }
+}
+
+/// Adds one sample.
+pub fn record(acc: &mut [f64], settings: &MetricSettings, x: &Sample<'_>) {
+    let Sample {
+        t,
+        e,
+        psi,
+        band,
+        widen,
+        tau,
+    } = *x;
     let n = e.len();
     let gb = n * f::LEN;
     let first = acc[gb + g::COUNT] == 0.0;
@@ -109,16 +149,28 @@ pub fn record(
             a[f::LAST_OUT] = 0.0;
         }
         let v = e[i] / psi[i].psi;
-        let margin = if v >= 0.0 {
+        let m = if v >= 0.0 {
             1.0 - v / settings.delta_u
         } else {
             1.0 + v / settings.delta_l
         };
-        a[f::MIN_MARGIN] = if first {
-            margin
+        a[f::MIN_MARGIN] = if first { m } else { a[f::MIN_MARGIN].min(m) };
+        // The widened envelope psi~ = psi + W, on each side.
+        let (lo, up) = (settings.delta_l * psi[i].psi, settings.delta_u * psi[i].psi);
+        let mw = margin(e[i], lo + widen[i], up + widen[i]);
+        a[f::MIN_MARGIN_WIDENED] = if first {
+            mw
         } else {
-            a[f::MIN_MARGIN].min(margin)
+            a[f::MIN_MARGIN_WIDENED].min(mw)
         };
+        // Outside psi by more than the return threshold: not back yet.
+        let back = WIDEN_RETURNED * band[i];
+        if first {
+            a[f::T_OUTSIDE] = -1.0;
+        }
+        if margin(e[i], lo + back, up + back) <= 0.0 {
+            a[f::T_OUTSIDE] = t;
+        }
     }
     if first {
         acc[gb + g::T_FIRST] = t;
@@ -160,6 +212,13 @@ pub struct Finished {
     pub control_energy: Vec<f64>,
     /// max |tau|.
     pub peak_torque: Vec<f64>,
+    /// min over t of the margin against the widened envelope psi + W on
+    /// the true error (`envelope_margin`, up to rounding, for a law that
+    /// never widens).
+    pub widened_envelope_margin: Vec<f64>,
+    /// The last time the true error stood outside psi by more than
+    /// WIDEN_RETURNED psi_inf (-1: never).
+    pub t_outside: Vec<f64>,
 }
 
 /// Finishes the accumulators of `n` joints (NaN where a window is empty).
@@ -212,6 +271,10 @@ pub fn finish(acc: &[f64], n: usize) -> Finished {
         } else {
             f64::NAN
         });
+        let seen = |x: f64| if count > 0.0 { x } else { f64::NAN };
+        out.widened_envelope_margin
+            .push(seen(a[f::MIN_MARGIN_WIDENED]));
+        out.t_outside.push(seen(a[f::T_OUTSIDE]));
     }
     out
 }

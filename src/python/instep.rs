@@ -438,6 +438,8 @@ pub fn instep_metrics<'py>(
         "chattering_ss",
         "control_energy",
         "peak_torque",
+        "widened_envelope_margin",
+        "t_outside",
     ];
     let mut cols: Vec<Vec<f64>> = vec![Vec::with_capacity(nsim * n); names.len()];
     let mut samples = Vec::with_capacity(nsim);
@@ -459,6 +461,8 @@ pub fn instep_metrics<'py>(
             &f.chattering_ss,
             &f.control_energy,
             &f.peak_torque,
+            &f.widened_envelope_margin,
+            &f.t_outside,
         ]) {
             c.extend_from_slice(v);
         }

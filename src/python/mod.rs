@@ -26,6 +26,10 @@ use pyo3::prelude::*;
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("ENVELOPE_TABLE", crate::config::ENVELOPE_TABLE)?;
+    m.add(
+        "WIDEN_RETURNED",
+        crate::control::pp_itsmc_robust::WIDEN_RETURNED,
+    )?;
     errors::register(m)?;
     m.add_class::<arm::Arm>()?;
     m.add_class::<controller::PyController>()?;

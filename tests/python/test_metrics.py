@@ -174,6 +174,32 @@ def test_touching_psi_is_not_held():
     assert not M.envelope_held(e, psi)
 
 
+def test_widened_envelope_margin_and_time_outside():
+    """The widened envelope -delta_l psi - W < e < delta_u psi + W: with W = 0
+    it is the envelope margin; a sample outside psi but inside psi + W has a
+    positive widened margin; time_outside is the last sample outside psi by
+    the threshold, -1 when none; bad input is refused by name."""
+    t = np.linspace(0.0, 1.0, 11)
+    psi = np.full(11, 0.01)
+    e = 0.5 * psi.copy()
+    W = np.zeros(11)
+    assert M.widened_envelope_margin(e, psi, W) == pytest.approx(M.envelope_margin(e, psi), rel=1e-15)
+    e[3], W[3] = 0.015, 0.01  # outside psi, inside psi + W: margin 1 - 0.015/0.02
+    e[6], W[6] = -0.0125, 0.005  # below -psi, inside -(psi + W): 1 - 0.0125/0.015
+    assert M.envelope_margin(e, psi) < 0
+    assert M.widened_envelope_margin(e, psi, W) == pytest.approx(1 - 0.0125 / 0.015)
+    assert M.widened_envelope_margin(e, psi, W, delta_u=0.5) == pytest.approx(1 - 0.015 / 0.015)
+    assert M.time_outside(e, t, psi, 1e-5) == t[6]
+    assert M.time_outside(e, t, psi, 0.003) == t[3]  # e[6] is only 0.0025 beyond psi
+    assert M.time_outside(0.5 * psi, t, psi, 0.0) == -1.0
+    with pytest.raises(M.MetricsError, match="widen"):
+        M.widened_envelope_margin(e, psi, -W - 1e-3)
+    with pytest.raises(M.MetricsError, match="threshold"):
+        M.time_outside(e, t, psi, -1.0)
+    with pytest.raises(M.MetricsError, match="unequal lengths"):
+        M.time_outside(e, t[:-1], psi, 0.0)
+
+
 def test_envelope_asymmetric_deltas():
     psi = np.ones(3)
     e = np.array([0.0, 0.4, -0.1])

@@ -146,6 +146,97 @@ def test_torque_limit_widens_only_after_a_clamp_and_returns_in_the_stated_time(c
         assert back - rep["last_saturated"] <= rep["return_bound"] + 1e-9, rep
 
 
+def test_in_step_judges_the_true_error_against_the_widened_envelope(case):
+    """Issue #19, point 3: inside MuJoCo's step, the online metrics judge the
+    true error against the widened envelope psi + W the controller states at
+    each call (``widened_envelope_margin``) and record the last step at which
+    it stood outside psi by 1e-3 psi_inf (``t_outside``): both equal a numpy
+    oracle over the Python-driven run's log (the same loop, bit for bit), on
+    the 150 N m case that widens; for PP-ITSMC, which never widens, the
+    widened margin is its envelope margin."""
+    from prescribed.batch import run_batch
+
+    cfg, cfg_dict, arm, plant, ref, eff, q0 = case
+    envelope = cfg.pp_itsmc(arm)
+    psi_inf = np.asarray(cfg_dict["pp_itsmc"]["psi_inf"], dtype=float)
+    robust = pp.PpItsmcRobust(arm, **{**cfg_dict["pp_itsmc"], "torque_limit": 150.0})
+    res, _ = _run(case, robust, torque_limit=150.0)
+    assert res.status == "ok"
+    col = lambda name: np.stack([res.log[f"{name}{i}"] for i in (1, 2, 3)], 1)  # noqa: E731
+    t, e, psi, w = res.log["t"], col("e"), col("psi"), col("widen")
+    W = w * psi_inf
+    oracle_margin = np.where(e >= 0, 1.0 - e / (psi + W), 1.0 + e / (psi + W)).min(axis=0)
+    back = 1e-3 * psi_inf
+    outside = np.abs(e) >= psi + back
+    oracle_t = np.array([t[np.flatnonzero(outside[:, j])[-1]] if outside[:, j].any() else -1.0 for j in range(3)])
+    assert np.any(np.abs(e) >= psi) and W.max() > 0  # it left psi and widened
+    batch = run_batch(plant.model, [pp.ClosedLoop(robust, ref, eff, torque_limit=150.0)], [0], q0, np.zeros(3),
+                      STEPS, envelope, 0.5)
+    assert batch.status == ["ok"]
+    np.testing.assert_allclose(batch.metrics["widened_envelope_margin"][0], oracle_margin, rtol=1e-9, atol=1e-12)
+    np.testing.assert_array_equal(batch.metrics["t_outside"][0], oracle_t)
+    assert np.all(oracle_margin > 0)  # the true error stayed inside psi + W
+    assert np.all(batch.metrics["envelope_margin"][0] <= batch.metrics["widened_envelope_margin"][0])
+    paper = run_batch(plant.model, [pp.ClosedLoop(cfg.pp_itsmc(arm), ref, eff)], [0], q0, np.zeros(3), STEPS,
+                      envelope, 0.5)
+    np.testing.assert_allclose(paper.metrics["widened_envelope_margin"][0], paper.metrics["envelope_margin"][0],
+                               rtol=1e-12)
+
+
+def test_the_widening_is_bounded_by_the_clamped_acceleration():
+    """Fix 5's bound on W, derived in docs/pp_itsmc_robust.md: the
+    compensator chi'' + 2 w chi' + w^2 chi = da from rest has |chi| <= A/w^2
+    and |chi'| <= 2A/(e w) (the L1 norms of t e^{-wt} and of its
+    derivative), so every W the rule states is at most
+    c A / w^2, c = (1 + 2/e) exp(-(2/e)/(1 + 2/e)) = 1.13605..., with A the
+    largest |da| so far. The constant is the maximum of its bounding function
+    (checked on a grid), and the bound holds at every step of the 150 N m
+    MuJoCo case, with the largest |da| read from the controller's state."""
+    import mujoco
+
+    c = (1 + 2 / math.e) * math.exp(-(2 / math.e) / (1 + 2 / math.e))
+    w = 20.0
+    tau = np.linspace(0.0, 1.0, 200001)
+    grid = ((1 / w**2 + (2 / (math.e * w) + 1 / w) * tau) * np.exp(-w * tau)).max() * w**2
+    assert grid == pytest.approx(c, rel=1e-9) and c == pytest.approx(1.1360548, abs=1e-7)
+    # The L1 norms, by quadrature.
+    t = np.linspace(0.0, 3.0, 600001)
+    h, dh = t * np.exp(-w * t), (1 - w * t) * np.exp(-w * t)
+    assert np.trapezoid(h, t) == pytest.approx(1 / w**2, rel=1e-6)
+    assert np.trapezoid(np.abs(dh), t) == pytest.approx(2 / (math.e * w), rel=1e-5)
+
+    exp = pp.Experiment.load()
+    cfg, cfg_dict = exp.cfg, exp.cfg_dict
+    arm = pp.Arm.default()
+    steps = 1500
+    plant = MujocoPlant.build(PlantParams(mass_scale=1.3), DEFAULT_MJCF, timestep=0.001,
+                              nuserdata=userdata_size(3, 1))
+    ref = cfg.trajectory(arm).tabulated(0.001, steps + 1)
+    eff = cfg.plant_effects(3).tabulated(0.001, steps + 1)
+    robust = pp.PpItsmcRobust(arm, **{**cfg_dict["pp_itsmc"], "torque_limit": 150.0})
+    omega = float(robust.params()["widen_recovery"])
+    psi_inf = np.asarray(cfg_dict["pp_itsmc"]["psi_inf"], dtype=float)
+    names = [name for name, _ in robust.state_names()]
+    at = {f: names.index(f"{f}_1") for f in ("widen", "da")}
+    cl = pp.ClosedLoop(robust, ref, eff, torque_limit=150.0)
+    m = plant.model
+    d = mujoco.MjData(m)
+    q_ref0, _, _ = ref.reference(0.0)
+    d.qpos[:] = q_ref0 + np.asarray(cfg_dict["run"]["q0_offset"], dtype=float)
+    a_max, worst, peak = np.zeros(3), 0.0, 0.0
+    for _ in range(steps):
+        cl.step(d.time, d.qpos, d.qvel, d.ctrl, d.qfrc_applied)
+        st = cl.state()
+        a_max = np.maximum(a_max, np.abs(st[at["da"]:at["da"] + 3]))
+        W = st[at["widen"]:at["widen"] + 3] * psi_inf
+        peak = max(peak, float(W.max()))
+        bound = c * a_max / omega**2
+        worst = max(worst, float(np.max(np.where(bound > 0, W / np.where(bound > 0, bound, 1.0), 0.0))))
+        assert np.all(W <= bound * (1 + 1e-9) + 1e-15), (d.time, W, bound)
+        mujoco.mj_step(m, d)
+    assert peak > 0 and 0.05 < worst <= 1.0  # it widened, and the bound is not vacuous
+
+
 def test_heavy_plant_with_a_delay_is_predicted_to_fail_and_the_delay_predictor_holds_psi(case):
     """Fix 6 on sweep_harsh's heaviest kind of plant (mass x1.95, a 5 kg
     payload) with a 2 ms delay: the surface-loop check on the plant's gain

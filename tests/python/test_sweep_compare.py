@@ -70,7 +70,7 @@ def test_outcomes_add_up_and_match_the_summary(swept):
         back = int(cells[3].split()[0])
         assert n == sel.sum() == 8
         assert held == int(d["envelope_held"][sel].sum())
-        assert held + back + int(cells[4]) + int(cells[5]) == n
+        assert held + back + int(cells[4].split()[0]) + int(cells[5]) == n
         assert int(cells[5]) == int((d["status"][sel] != "ok").sum())
     # Only the robust controller widens; the paper's never counts as back.
     assert _row(md, "All runs", "PP-ITSMC")[3] == "0"
@@ -85,6 +85,25 @@ def test_widened_runs_are_back_within_the_stated_time(swept):
     # No torque limit: never widened, no bound.
     free = (d["controller"] == "PP-ITSMC-ROBUST") & ~np.isfinite(d["loop.torque_limit"])
     assert np.all(d["widen_peak_max"][free] == 0.0) and np.all(d["widen_bound_max"][free] == 0.0)
+
+
+def test_back_is_judged_on_the_true_error_against_psi_plus_w(swept):
+    """Issue #19, point 3: a run counts as widened and back only if its true
+    error stayed inside psi + W at every step (widened_held) and was back
+    inside psi by the end (true_return finite): the table's count is that
+    rule over summary.csv; the controllers that never widen have their
+    widened ratio equal to their envelope ratio (W = 0)."""
+    _, out, d = swept
+    md = (out / "comparison.md").read_text()
+    sel = d["controller"] == "PP-ITSMC-ROBUST"
+    ok = sel & (d["status"] == "ok") & (d["envelope_held"] == 0)
+    back = ok & (d["widened_held"] == 1) & np.isfinite(d["true_return_max"]) & (d["widen_peak_max"] > 0)
+    assert int(_row(md, "All runs", "PP-ITSMC-ROBUST")[3].split()[0]) == int(back.sum())
+    assert np.all(d["widened_ratio"][sel] <= d["envelope_ratio"][sel] + 1e-12)
+    assert np.all((d["widened_held"] == 1) <= (d["status"] == "ok"))
+    paper = d["controller"] == "PP-ITSMC"
+    np.testing.assert_allclose(d["widened_ratio"][paper], d["envelope_ratio"][paper], rtol=1e-12, atol=1e-15)
+    assert np.all(np.isnan(d["true_return_max"][paper]))
 
 
 def test_feasibility_is_the_true_plant_inverse_dynamics_minus_the_effects(swept):

@@ -158,6 +158,28 @@ def test_a_pre_registered_criterion_is_judged_as_it_came_out(tmp_path) -> None:
     readme = (tmp_path / "out" / "README.md").read_text()
     assert "## Pre-registered criterion" in readme and ("**PASSED**" in readme) == e["passed"]
     assert "the test's threshold" in readme
+    from prescribed.sweep.outcomes import outcomes
+
+    either = parse_sweep_config(text.replace('why = ', 'counts = "kept_or_back"\nwhy = '), "s.toml")
+    assert either.sha256 != cfg.sha256 and either.expect["counts"] == "kept_or_back"
+    from prescribed.sweep.expect import judge
+
+    o = outcomes(res.summary, sel)
+    both = judge(either, res.summary)
+    assert both["kept"] == o["held"] + o["widened_back"] == kept + o["widened_back"]
+    assert "psi + W" in both["criterion"]
+    from prescribed.sweep.expect import feasible
+
+    among = parse_sweep_config(text.replace('why = ', 'counts = "kept_or_back"\namong = "feasible"\nwhy = '),
+                               "s.toml")
+    f = feasible(among, res.summary, sel)
+    o_f = outcomes(res.summary, f)
+    got = judge(among, res.summary)
+    assert got["runs"] == int(f.sum()) and got["kept"] == o_f["held"] + o_f["widened_back"]
+    assert "feasible runs" in got["criterion"]
+    with pytest.raises(SweepConfigError, match="kept_or_back") as info:
+        parse_sweep_config(text.replace('why = ', 'counts = "back"\nwhy = '), "s.toml")
+    assert "expect.counts" in str(info.value)
     strict = parse_sweep_config(text.replace("kept_fraction_min = 0.5", "kept_fraction_min = 1.0"), "s.toml")
     assert strict.sha256 != cfg.sha256  # the criterion is part of the sweep's identity
     for bad, words in (('controller = "itsmc"', "not a controller of this sweep"),

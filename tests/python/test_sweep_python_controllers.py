@@ -75,7 +75,7 @@ def test_a_numpy_ctc_and_the_rust_ctc_give_the_same_summary(batch):
         if col in STRING_COLUMNS or col == "sample":
             continue
         a, b = np.asarray(v, dtype=float), np.asarray(py[col], dtype=float)
-        if col.startswith("widen"):  # neither controller widens an envelope
+        if col.startswith(("widen_", "true_return")):  # neither controller widens an envelope
             assert np.isnan(a).all() and np.isnan(b).all(), col
             continue
         np.testing.assert_allclose(b, a, rtol=1e-9, atol=0.0, err_msg=col)

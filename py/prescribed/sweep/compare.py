@@ -31,12 +31,11 @@ from .config import SweepConfig, load_sweep_config
 from .paths import ABLATION_KEY, NO_ABLATION, SAMPLED_TABLES, ablations
 from .sampling import draw_sample
 from .schema import CONTROLLER_LABELS
+from .outcomes import LIMIT, back_text as _back, outcomes as _outcomes
 from .summary import read_summary
 
 __all__ = ["comparison_markdown", "write_comparison", "LIMIT", "MAX_LEVELS"]
 
-#: The summary column of the true loop's torque limit.
-LIMIT = "loop.torque_limit"
 #: A key sampled by path gets a table per value when it takes at most this
 #: many values (a grid or a choice, not a continuous draw).
 MAX_LEVELS = 12
@@ -82,39 +81,6 @@ def _widening(d: dict[str, np.ndarray]) -> np.ndarray:
 def _levels(d: dict[str, np.ndarray], col: str) -> np.ndarray | None:
     vals = np.unique(d[col])
     return vals if 2 <= vals.size <= MAX_LEVELS else None
-
-
-def _outcomes(d: dict[str, np.ndarray], sel: np.ndarray) -> dict[str, Any]:
-    """How the runs ``sel`` ended: kept psi; outside psi but widened (w > 0)
-    and back at psi by the end, and how many of those were back within the
-    stated return time (``widen_bound``); outside psi otherwise (not back,
-    or never widened); exits (a run that ended early never counts as kept)."""
-    held = d["envelope_held"][sel].astype(bool)
-    ok = d["status"][sel] == "ok"
-    nan = np.full(int(sel.sum()), np.nan)
-    ret = d["widen_return_max"][sel] if "widen_return_max" in d else nan
-    bound = d["widen_bound_max"][sel] if "widen_bound_max" in d else nan
-    peak = d["widen_peak_max"][sel] if "widen_peak_max" in d else nan
-    widened = ok & ~held & np.isfinite(ret) & (peak > 0)
-    bad = np.zeros(len(sel), dtype=bool)
-    bad[np.flatnonzero(sel)] = (ok & ~held & ~widened) | ~ok
-    return {
-        "n": int(sel.sum()),
-        "held": int(held.sum()),
-        "widened_back": int(widened.sum()),
-        "within_bound": int((widened & (ret <= bound + 1e-9)).sum()),
-        "return_max": float(np.max(ret[widened])) if widened.any() else float("nan"),
-        "not_back": int((ok & ~held & ~widened).sum()),
-        "exits": int((~ok).sum()),
-        # Over every row: the rows of sel neither kept nor back (outside otherwise, or exits).
-        "bad_mask": bad,
-    }
-
-
-def _back(o: dict[str, Any]) -> str:
-    if not o["widened_back"]:
-        return "0"
-    return f"{o['widened_back']} ({o['within_bound']} within the stated time; max {o['return_max']:.3g} s)"
 
 
 def reference_torque_peaks(cfg: SweepConfig, samples: list[int], step: float = 0.005) -> dict[int, float]:
@@ -285,11 +251,12 @@ def comparison_markdown(folder: Path, cfg: SweepConfig | None = None) -> str:
              f"({len(d['controller'])} runs). *Kept psi* = ended ok and max|e|/psi(t) < 1 on the "
              "true state at every step; brackets: 95 % Wilson interval. For a controller that widens "
              "its envelope (pp_itsmc_robust), runs "
-             "that ended ok outside psi(t) and widened it under torque saturation are *back* when the "
-             "widening w decayed below 1e-3 by the end (how many did so within the controller's "
-             "stated return time `widen_bound`, and the largest time from the last saturated call "
-             "to back); *outside psi otherwise* = not back by the end, or outside psi without "
-             "widening.", ""]
+             "that ended ok outside psi(t) and widened it under torque saturation are *back* when, "
+             "on the true error, they stayed inside the widened envelope psi + W at every step and "
+             "were back inside psi (to 1e-3 psi_inf) by the end (how many did so within the "
+             "controller's stated return time `widen_bound`, and the largest true return time from "
+             "the last saturated call); *outside psi otherwise* = the true error left psi + W, was "
+             "not back by the end, or left psi without widening.", ""]
     hdr = "| controller | runs | kept psi | outside psi, widened and back | outside psi otherwise | exits | RMS e ss worst joint, median (rad) | chattering ss, median (N m/s) | peak torque median / max (N m) |"
     lines += ["## All runs", "", hdr, "|---|---:|---|---|---:|---:|---:|---:|---:|"]
     for c in ctrls:
@@ -297,8 +264,9 @@ def comparison_markdown(folder: Path, cfg: SweepConfig | None = None) -> str:
         o = _outcomes(d, sel)
         back = _back(o)
         pk = d["peak_torque_max"][sel]
+        otherwise = f"{o['not_back']} ({o['left_widened']} left psi + W)" if o["left_widened"] else f"{o['not_back']}"
         lines.append(f"| {CONTROLLER_LABELS.get(c, c)} | {o['n']} | {_frac(o['held'], o['n'])} | {back} | "
-                     f"{o['not_back']} | {o['exits']} | {_med(d['rmse_ss_worst'][sel])} | "
+                     f"{otherwise} | {o['exits']} | {_med(d['rmse_ss_worst'][sel])} | "
                      f"{_med(d['chattering_ss_total'][sel])} | {_med(pk)} / {np.nanmax(pk):.3g} |")
     lim = _limited(d)
     if LIMIT in d and lim.any() and not lim.all():

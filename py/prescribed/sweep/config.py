@@ -46,6 +46,8 @@ outside mass_scale's domain (real in (0, inf))``). Unknown keys are refused.
     [expect]                       # optional: the success criterion, written before the run
     controller = "pp_itsmc_robust"
     kept_fraction_min = 0.95       # pass: kept psi (true state, every step) in >= 95 % of its runs
+    counts = "kept"                # or "kept_or_back": kept, or widened and back inside psi + W (true error)
+    among = "all"                  # or "feasible": the runs the true plant can follow within its torque limit
     why = "..."                    # where the threshold comes from (the README quotes it)
 
     [report]
@@ -235,7 +237,7 @@ class SweepConfig:
     #: controllers={...})``; a sweep file names registered controllers only).
     python_controllers: tuple = field(default=(), compare=False, hash=False)
     #: ``[expect]``: the pre-registered criterion (controller name,
-    #: kept_fraction_min, why), or None.
+    #: kept_fraction_min, counts, among, why), or None.
     expect: Optional[dict] = None
 
     @property
@@ -609,7 +611,8 @@ def parse_sweep_config(text: str, source: str = "<string>", base_dir: Optional[P
             raise where.error(["expect", "controller"],
                               f"{f.expect.controller!r} is not a controller of this sweep "
                               f"({', '.join(sw.controllers)})")
-        expect = {"controller": key, "kept_fraction_min": f.expect.kept_fraction_min, "why": f.expect.why}
+        expect = {"controller": key, "kept_fraction_min": f.expect.kept_fraction_min,
+                  "counts": f.expect.counts, "among": f.expect.among, "why": f.expect.why}
     if any(p.name == "model.mass_scale" for p in specs) and f.params.mass_scale is not None:  # type: ignore[attr-defined]
         raise where.error(["params", "model", "mass_scale"],
                           "both mass_scale (per link) and model.mass_scale are sampled: give one")

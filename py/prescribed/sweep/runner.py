@@ -48,7 +48,7 @@ import numpy as np
 from .. import io as rio
 from .._core import __version__ as _version
 from .. import metrics as M
-from .._core import controller_names, controller_state_names
+from .._core import WIDEN_RETURNED, controller_names, controller_state_names
 from ..batch import BatchResult, run_batch, run_episode_fast
 from ..episode import run_episode
 from ..instep import layout
@@ -178,8 +178,9 @@ def _run_shard(cfg: SweepConfig, shard: int, mode: str, nthread: int) -> dict[st
     nsim = len(run_rows)
     t_step = time.perf_counter() - t1
     widen = _widening(res, ctrl, loops, cfg.n)
-    for r, (peak, ret, bound) in zip(res, widen):
+    for r, (peak, ret, bound, true_ret) in zip(res, widen):
         r.metrics["widen_peak"], r.metrics["widen_return"], r.metrics["widen_bound"] = peak, ret, bound
+        r.metrics["true_return"] = true_ret
     total = len(entries)
 
     def cat(f: Callable[[Any], Any], fill: Any, dtype: Any, shape: tuple[int, ...] = ()) -> np.ndarray:
@@ -262,6 +263,11 @@ def python_run(model: Any, loop: Any, env: Any, setup: Any, cfg: SweepConfig) ->
         "chattering_ss": per(lambda i: M.chattering(tau[i], t, tr), True),
         "control_energy": per(lambda i: M.control_energy(tau[i], t)),
         "peak_torque": per(lambda i: M.peak_torque(tau[i], t)),
+        # A Python controller states no widening: W = 0.
+        "widened_envelope_margin": per(lambda i: M.widened_envelope_margin(
+            e[i], psi[i], np.zeros_like(e[i]), delta_l=dl, delta_u=du)),
+        "t_outside": per(lambda i: M.time_outside(e[i], t, psi[i], WIDEN_RETURNED * float(band[i - 1]),
+                                                  delta_l=dl, delta_u=du)),
     }
     exit_values = np.full((1, 3), np.nan)
     if ep.status == "envelope_exit":
@@ -283,13 +289,18 @@ def _widening_names(controller: str, n: int) -> Optional[list[str]]:
     return names if all(f"{f}_1" in names for f in WIDENING_FIELDS) else None
 
 
-def _widening(res: list, ctrl: list[str], loops: list, n: int) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+def _widening(res: list, ctrl: list[str], loops: list,
+              n: int) -> list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]:
     """Per batch, the envelope widening of each run whose controller declares
     it (:data:`WIDENING_FIELDS`; NaN for the others), read by field name from
     its final state in userdata: the peak widening w, the time from the last
     saturated call to the last call with w > 1e-3 (0: never widened after
-    it; inf: not back at the end) and the stated return time after the last
-    saturated call (0: never saturated)."""
+    it; inf: not back at the end), the stated return time after the last
+    saturated call (0: never saturated), and the same return measured on the
+    *true* error: from the last saturated call (from 0 if none) to the last
+    control step at which the true error stood outside psi by 1e-3 psi_inf
+    or more (the online ``t_outside``; 0: never after it; inf: still outside
+    at the run's last step)."""
     out = []
     k = 0
     registered = set(controller_names())
@@ -299,6 +310,7 @@ def _widening(res: list, ctrl: list[str], loops: list, n: int) -> list[tuple[np.
         peak = np.full((m, n), np.nan)
         ret = np.full((m, n), np.nan)
         bound = np.full((m, n), np.nan)
+        true_ret = np.full((m, n), np.nan)
         lay = layout(n, max(int(lp.delay_steps) for lp in loops[k:k + m]))
         off = int(lay["blocks"]["state"][0])
         for j in range(m):
@@ -313,7 +325,10 @@ def _widening(res: list, ctrl: list[str], loops: list, n: int) -> list[tuple[np.
             back = np.where(t_wide > t_sat, t_wide - t_sat, 0.0)
             ret[j] = np.where(w > 1e-3, np.inf, np.where(t_sat < 0, 0.0, back))
             bound[j] = field("return_bound")
-        out.append((peak, ret, bound))
+            t_out = np.asarray(r.metrics["t_outside"][j], dtype=float)
+            since = np.where(t_sat >= 0, t_out - t_sat, t_out)
+            true_ret[j] = np.where(t_out < 0, 0.0, np.where(t_out >= r.t_end[j], np.inf, np.maximum(since, 0.0)))
+        out.append((peak, ret, bound, true_ret))
         k += m
     return out
 

@@ -534,10 +534,22 @@ class ExpectTable(_Table):
     pre-registered test): ``controller``'s runs keep psi(t) on the true
     state at every step (``envelope_held``; a run that ended early, or whose
     design was refused, never counts) in at least ``kept_fraction_min`` of
-    the runs. The run reports pass or fail with the 95 % Wilson interval."""
+    the runs. With ``counts = "kept_or_back"`` a run also counts when it
+    widened its envelope and came back with the true error inside psi + W
+    at every step (:mod:`prescribed.sweep.outcomes`, issue #19's target);
+    with ``among = "feasible"`` only the runs whose true plant can follow the
+    reference within the torque limit count. The run reports pass or fail with the 95 % Wilson interval."""
 
     controller: str
     kept_fraction_min: Annotated[float, _Finite, Field(ge=0.0, le=1.0)]
+    #: Which runs count: "kept" (kept psi), or "kept_or_back" (kept psi, or
+    #: widened and back on the true error).
+    counts: Literal["kept", "kept_or_back"] = "kept"
+    #: Over which runs: "all", or "feasible" (the runs whose true plant can
+    #: follow the reference within the true torque limit: MuJoCo's inverse
+    #: dynamics along q_d minus the injected effects, as the comparison's
+    #: feasibility table).
+    among: Literal["all", "feasible"] = "all"
     #: Where the criterion comes from (the README quotes it).
     why: str = ""
 

@@ -18,15 +18,24 @@ Columns, in order:
   else 0; ``envelope_ratio_ss``: max over joints of max|e| after the
   transient over psi_inf (how much of the steady-state band the error
   uses; nan if the run ended before the transient was over);
+  ``widened_ratio``, ``widened_held``: the same on the true error against
+  the *widened* envelope psi + W the controller stated at each step
+  (issue #19, point 3; W = 0 for a controller that never widens, so then
+  the same as ``envelope_ratio`` up to rounding);
 - headline aggregates over joints: ``rmse_ss_worst`` (rad, max over
   joints of the RMS error after the transient), ``max_abs_error_ss_worst``,
   ``chattering_ss_total`` (N m/s, sum over joints of the torque's total
   variation per second after the transient), ``peak_torque_max`` (N m),
-  ``control_energy_total`` (N^2 m^2 s), ``settling_time_max`` (s);
+  ``control_energy_total`` (N^2 m^2 s), ``settling_time_max`` (s),
+  ``widen_peak_max``, ``widen_return_max``, ``widen_bound_max`` (the
+  widening as the controller reports it) and ``true_return_max`` (s: the
+  return to psi measured on the true error, from the last saturated call to
+  the last step outside psi by 1e-3 psi_inf; inf: not back at the end);
 - per joint ``j``: ``rmse_j``, ``rmse_ss_j``, ``max_abs_error_j``,
   ``max_abs_error_ss_j``, ``iae_j``, ``settling_time_j``,
   ``envelope_margin_j``, ``chattering_ss_j``, ``control_energy_j``,
-  ``peak_torque_j`` (the online metrics of :func:`prescribed.batch.run_batch`,
+  ``peak_torque_j``, ``widen_peak_j``, ``widen_return_j``, ``widen_bound_j``,
+  ``widened_envelope_margin_j``, ``true_return_j`` (the online metrics of :func:`prescribed.batch.run_batch`,
   same definitions as :mod:`prescribed.metrics`);
 - ``message``: how the run ended, in words.
 
@@ -65,6 +74,7 @@ METRICS = (
     "rmse", "rmse_ss", "max_abs_error", "max_abs_error_ss", "iae", "settling_time",
     "envelope_margin", "chattering_ss", "control_energy", "peak_torque",
     "widen_peak", "widen_return", "widen_bound",
+    "widened_envelope_margin", "true_return",
 )
 #: Aggregates over joints: (column, metric, reduction).
 HEADLINE = (
@@ -77,11 +87,12 @@ HEADLINE = (
     ("widen_peak_max", "widen_peak", "max"),
     ("widen_return_max", "widen_return", "max"),
     ("widen_bound_max", "widen_bound", "max"),
+    ("true_return_max", "true_return", "max"),
 )
 STATUS_COLUMNS = ("status", "t_end", "exit_joint", "exit_e", "exit_psi", "exit_v", "steps",
-                  "envelope_ratio", "envelope_held", "envelope_ratio_ss")
+                  "envelope_ratio", "envelope_held", "envelope_ratio_ss", "widened_ratio", "widened_held")
 STRING_COLUMNS = ("controller", "status", "message")
-INT_COLUMNS = ("sample", "exit_joint", "steps", "envelope_held")
+INT_COLUMNS = ("sample", "exit_joint", "steps", "envelope_held", "widened_held")
 
 
 def summary_columns(cfg: SweepConfig) -> list[str]:
@@ -137,6 +148,8 @@ def summary_rows(cfg: SweepConfig, shards: Sequence[Mapping[str, Any]]) -> list[
                 envelope_held=int(status == "ok" and ratio < 1.0),
                 envelope_ratio_ss=float(np.max(np.asarray(sh["metrics"]["max_abs_error_ss"][r]) / psi_inf)),
             )
+            wratio = envelope_ratio(sh["metrics"]["widened_envelope_margin"][r], status, ev, dl, du)
+            row.update(widened_ratio=wratio, widened_held=int(status == "ok" and wratio < 1.0))
             for col, met, how in HEADLINE:
                 row[col] = _reduce(sh["metrics"][met][r], how)
             for met in METRICS:
