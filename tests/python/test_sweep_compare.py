@@ -142,7 +142,7 @@ def test_per_omega_table_covers_every_setting(swept):
         assert cells[7].endswith(f" of {bad}") and 0 <= int(cells[7].split()[0]) <= bad
 
 
-def test_per_imperfection_rows_give_kept_rms_chattering_and_peak(swept):
+def test_per_imperfection_rows_give_kept_back_rms_chattering_and_peak(swept):
     _, out, d = swept
     md = (out / "comparison.md").read_text()
     part = md.split("## Per `loop.torque_limit`", 1)[1].split("\n## ", 1)[0]
@@ -153,8 +153,13 @@ def test_per_imperfection_rows_give_kept_rms_chattering_and_peak(swept):
             r = found[(value, label)]
             sel = (d["controller"] == label) & (d["loop.torque_limit"] == lim)
             assert int(r[2].split("/")[0]) == int(d["envelope_held"][sel].sum())
+            if label == "PP-ITSMC":  # never widens: no "or back" count
+                assert r[3] == "–"
+            else:
+                o = compare._outcomes(d, sel)
+                assert int(r[3].split("/")[0]) == o["held"] + o["widened_back"]
             peak = d["peak_torque_max"][sel]
-            assert float(r[5]) == pytest.approx(float(np.median(peak[np.isfinite(peak)])), rel=1e-2)
+            assert float(r[6]) == pytest.approx(float(np.median(peak[np.isfinite(peak)])), rel=1e-2)
 
 
 def test_controller_parameters_of_a_sample_reach_the_robust_controller(swept):

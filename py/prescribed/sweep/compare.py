@@ -279,16 +279,18 @@ def comparison_markdown(folder: Path, cfg: SweepConfig | None = None) -> str:
         vals = _levels(d, p)
         assert vals is not None
         lines += ["", f"## Per `{p}` (marginal over everything else)", "",
-                  "| value | controller | kept psi | RMS e ss worst joint, median (rad) | "
-                  "chattering ss, median (N m/s) | peak torque, median (N m) |",
-                  "|---|---|---|---:|---:|---:|"]
+                  "| value | controller | kept psi | kept psi, or widened and back (true error) | "
+                  "RMS e ss worst joint, median (rad) | chattering ss, median (N m/s) | peak torque, median (N m) |",
+                  "|---|---|---|---|---:|---:|---:|"]
         for v in vals:
             for c in ctrls:
                 if p.split(".", 1)[0] in CONTROLLER_LABELS and p.split(".", 1)[0] != c:
                     continue  # a controller's key: that controller's rows
                 sel = (d["controller"] == c) & (d[p] == v)
+                o = _outcomes(d, sel)
+                either = _frac(o["held"] + o["widened_back"], o["n"]) if _widening(d)[sel].any() else "–"
                 lines.append(f"| {_value(p, float(v), cfg)} | {CONTROLLER_LABELS.get(c, c)} | "
-                             f"{_frac(int(d['envelope_held'][sel].astype(bool).sum()), int(sel.sum()))} | "
+                             f"{_frac(o['held'], o['n'])} | {either} | "
                              f"{_med(d['rmse_ss_worst'][sel])} | {_med(d['chattering_ss_total'][sel])} | "
                              f"{_med(d['peak_torque_max'][sel])} |")
     need = None
