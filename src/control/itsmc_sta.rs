@@ -44,7 +44,7 @@
 use super::declared::{Tuning, SURFACE_STA_TUNING};
 use serde::{Deserialize, Serialize};
 
-use super::reaching_law::{AdaptiveSuperTwisting, SurfaceStaJoint};
+use super::reaching_law::{AdaptiveSuperTwisting, ReachingDiscretisation, SurfaceStaJoint};
 use super::sliding_surface::IntegralTerminalSurface;
 use super::step::{Buffers, Inputs, Law, LawParams, Shell};
 use crate::error::{check_len, rule, Error, Result};
@@ -263,10 +263,11 @@ impl Law for ItsmcStaLaw {
     /// `a = q_d'' - Kp e' - KI1 e - KI2 [e']^w - u_ar` (eq. 9 with u_ar of eq. 22).
     fn command(&self, x: &Inputs<'_>, b: Buffers<'_, Self>) -> Result<()> {
         let (prev, next, steps, acc) = (b.prev, b.next, b.steps, b.acc);
+        let explicit = ReachingDiscretisation::Explicit;
         for i in 0..acc.len() {
             let e = x.q[i] - x.q_ref[i];
             let de = x.qd[i] - x.qd_ref[i];
-            let c = prev[i].call(&self.surface[i], &self.reaching[i], e, de, x.dt);
+            let c = prev[i].call(&self.surface[i], &self.reaching[i], e, de, x.dt, explicit);
             acc[i] = x.qdd_ref[i] - (self.surface[i].kp * de + c.f_surface) - c.u_ar;
             next[i] = c.next;
             let g = c.gains;

@@ -18,7 +18,7 @@
 
 use super::declared::{Tuning, SURFACE_STA_TUNING};
 use super::params::{GainCondition, PpItsmcParams};
-use super::reaching_law::{AdaptiveSuperTwisting, ReachingDiscretisation, SurfaceStaJoint};
+use super::reaching_law::{AdaptiveSuperTwisting, SurfaceStaJoint};
 use super::sliding_surface::IntegralTerminalSurface;
 use super::step::{Buffers, Inputs, Law, Shell, StepValues};
 use crate::error::Result;
@@ -173,14 +173,8 @@ impl Law for PpItsmcLaw {
             let prev = prev[i];
             let step = &mut steps[i];
             let te = step.tr;
-            let c = match self.params.reaching_discretisation {
-                ReachingDiscretisation::Explicit => {
-                    prev.call(&self.surface, &self.reaching, te.pi1, te.dpi1, dt)
-                }
-                ReachingDiscretisation::Implicit => {
-                    prev.call_implicit(&self.surface, &self.reaching, te.pi1, te.dpi1, dt)
-                }
-            };
+            let how = self.params.reaching_discretisation;
+            let c = prev.call(&self.surface, &self.reaching, te.pi1, te.dpi1, dt, how);
             // rate_without_ddx = Kp pi1' + integrand, with the integrand computed once.
             let num = te.dxi * te.theta1 + self.surface.kp * te.dpi1 + c.f_surface + c.u_ar;
             acc[i] = -(num / te.xi + te.theta2 - x.qdd_ref[i]);

@@ -218,45 +218,13 @@ impl SurfaceStaJoint {
         )
     }
 
-    /// [`Self::call`] with the implicit reaching law
-    /// ([`AdaptiveSuperTwisting::implicit_output`]): the surface integral
-    /// and phi advanced as there, the reaching law's integral `z_k` (stored
-    /// already advanced, its integrand 0) taken through the implicit step
-    /// with the period `dt`, which gives `u_ar` and `z_{k+1}`.
-    #[inline]
-    pub fn call_implicit(
-        &self,
-        surface: &super::IntegralTerminalSurface,
-        reaching: &AdaptiveSuperTwisting,
-        x: f64,
-        dx: f64,
-        dt: f64,
-    ) -> SurfaceStaCall {
-        let (i_s, i_r, phi) = self.advanced(dt);
-        let s = surface.value(x, dx, i_s);
-        let g = reaching.gains(phi);
-        let (u_ar, z_next) = reaching.implicit_output(s, &g, i_r, dt);
-        let f_s = surface.integrand(x, dx);
-        SurfaceStaCall {
-            s,
-            phi,
-            gains: g,
-            u_ar,
-            f_surface: f_s,
-            next: SurfaceStaJoint {
-                i_surface: i_s,
-                i_reach: z_next,
-                phi,
-                f_surface: f_s,
-                f_reach: 0.0,
-                phi_rate: reaching.phi_rate(s),
-            },
-        }
-    }
-
     /// This call from the latest call's state `self`: the integrals and phi
     /// advanced by one forward-Euler step of `dt`, then the surface at
     /// `(x, x')`, the gains, u_ar and the next state's integrands and phi rate.
+    /// With `how` implicit ([`AdaptiveSuperTwisting::implicit_output`]) the
+    /// reaching law's integral `z_k` (stored already advanced, its integrand
+    /// 0) is taken through the implicit step with the period `dt`, which
+    /// gives `u_ar` and `z_{k+1}`.
     #[inline]
     pub fn call(
         &self,
@@ -265,11 +233,20 @@ impl SurfaceStaJoint {
         x: f64,
         dx: f64,
         dt: f64,
+        how: ReachingDiscretisation,
     ) -> SurfaceStaCall {
         let (i_s, i_r, phi) = self.advanced(dt);
         let s = surface.value(x, dx, i_s);
         let g = reaching.gains(phi);
-        let u_ar = reaching.output(s, &g, i_r);
+        let (u_ar, i_reach, f_reach) = match how {
+            ReachingDiscretisation::Explicit => {
+                (reaching.output(s, &g, i_r), i_r, reaching.integrand(s, &g))
+            }
+            ReachingDiscretisation::Implicit => {
+                let (u_ar, z_next) = reaching.implicit_output(s, &g, i_r, dt);
+                (u_ar, z_next, 0.0)
+            }
+        };
         let f_s = surface.integrand(x, dx);
         SurfaceStaCall {
             s,
@@ -279,10 +256,10 @@ impl SurfaceStaJoint {
             f_surface: f_s,
             next: SurfaceStaJoint {
                 i_surface: i_s,
-                i_reach: i_r,
+                i_reach,
                 phi,
                 f_surface: f_s,
-                f_reach: reaching.integrand(s, &g),
+                f_reach,
                 phi_rate: reaching.phi_rate(s),
             },
         }
