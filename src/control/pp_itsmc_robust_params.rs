@@ -61,11 +61,11 @@ controller_params! {
         /// Fix 2, dead band from the sensors: `delta_s,i = max(delta_s,
         /// z sigma_s,i)`, `sigma_s,i = r0 sqrt(Kp^2 sigma_q^2 + sigma_qd^2) /
         /// psi_inf,i`; this is z [0].
-        dead_band_z: f64 = 3.0,
+        dead_band_z: f64 = 3.0 => non_negative,
         /// Standard deviation of the measured q (noise and quantisation), rad.
-        sensor_sigma_q: f64 = 0.0,
+        sensor_sigma_q: f64 = 0.0 => non_negative,
         /// Standard deviation of the measured or estimated q', rad/s.
-        sensor_sigma_qd: f64 = 0.0,
+        sensor_sigma_qd: f64 = 0.0 => non_negative,
         /// Fix 3, anti-windup by conditional integration: while any |tau_j|
         /// exceeds `torque_limit`, the integrals and phi's growth are frozen
         /// [false]. Off by default: the compensator of fix 5 is the anti-windup
@@ -81,14 +81,14 @@ controller_params! {
         zero_initial_surface: bool = true,
         /// kappa of the offset, 1/s; 0: a constant offset, i.e. an initial
         /// value of the surface integral.
-        surface_offset_decay: f64 = 10.0,
+        surface_offset_decay: f64 = 10.0 => non_negative,
         /// Fix 5, saturation compensator: natural frequency omega, 1/s, of the
         /// critically damped auxiliary system
         /// `chi'' = -2 omega chi' - omega^2 chi + M^-1 (sat(tau) - tau)`, whose chi widens the envelope to
         /// `psi + |chi|` while a torque saturates and returns to 0 at this rate
         /// afterwards (`super::saturation_compensator`); needs `torque_limit`
         /// [0: off].
-        widen_recovery: f64 = 20.0,
+        widen_recovery: f64 = 20.0 => non_negative,
         /// The measurement delay, in control periods, the compensator aligns chi
         /// with: the surface is built on `e - chi(t - d h)`, as the measured e is
         /// that old; at most [`super::saturation_compensator::MAX_DELAY`].
@@ -103,7 +103,7 @@ controller_params! {
         /// Bandwidth wb, 1/s, of the low-pass whose output (the acceleration
         /// bias the plant does not follow: model error, payload) the predictor
         /// leaves out; 0: none (the whole nominal acceleration is predicted).
-        prediction_bandwidth: f64 = 10.0,
+        prediction_bandwidth: f64 = 10.0 => non_negative,
     }
 }
 
@@ -245,17 +245,9 @@ impl LawParams for PpItsmcRobustParams {
                 &format!("must be <= {}", super::delay_predictor::MAX_DELAY),
             ));
         }
-        for (name, x) in [
-            ("dead_band_z", self.dead_band_z),
-            ("sensor_sigma_q", self.sensor_sigma_q),
-            ("sensor_sigma_qd", self.sensor_sigma_qd),
-            ("surface_offset_decay", self.surface_offset_decay),
-            ("widen_recovery", self.widen_recovery),
-            ("prediction_bandwidth", self.prediction_bandwidth),
-        ] {
-            rule::non_negative(name, x)?;
-            rule::finite(name, x)?;
-        }
+        // dead_band_z, sensor_sigma_q, sensor_sigma_qd, surface_offset_decay,
+        // widen_recovery, prediction_bandwidth: finite and >= 0.
+        self.check_rules()?;
         if let Some(l) = self.torque_limit {
             rule::positive("torque_limit", l)?;
         }
