@@ -60,12 +60,8 @@ controller_params! {
     }
 }
 
-impl LawParams for AstaStpParams {
-    /// Checks every rule; the error names the parameter.
-    fn validate(&self, _n: usize) -> Result<()> {
-        self.check_rules()
-    }
-}
+/// Valid when the rules declared on its keys hold.
+impl LawParams for AstaStpParams {}
 
 impl AstaStpParams {
     /// `alpha'` for sliding variable `s` at gain `alpha` (eq. 10).

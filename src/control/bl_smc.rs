@@ -47,12 +47,8 @@ controller_params! {
     }
 }
 
-impl LawParams for BlSmcParams {
-    /// Checks every rule; the error names the parameter.
-    fn validate(&self, _n: usize) -> Result<()> {
-        self.check_rules()
-    }
-}
+/// Valid when the rules declared on its keys hold.
+impl LawParams for BlSmcParams {}
 
 /// The boundary-layer law and its design (the gains).
 #[derive(Debug, Clone)]

@@ -20,7 +20,7 @@
 //! The integral follows the discrete-time convention of [`super`].
 
 use super::declared::{Tuning, PID_TUNING};
-use super::params::controller_params;
+use super::params::{controller_params, DeclaredRules};
 use super::step::{Buffers, Inputs, Law, LawParams, Shell};
 use crate::error::{Error, Result};
 use crate::model::SerialChain;

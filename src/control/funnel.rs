@@ -36,7 +36,7 @@
 //! and `|w2(0)| < 1`; a start outside is refused at the first call. The
 //! controller has no state.
 
-use super::params::controller_params;
+use super::params::{controller_params, DeclaredRules};
 
 use super::declared::Tuning;
 

@@ -44,6 +44,7 @@
 use super::declared::{Tuning, SURFACE_STA_TUNING};
 use serde::{Deserialize, Serialize};
 
+use super::params::DeclaredRules;
 use super::reaching_law::{AdaptiveSuperTwisting, ReachingDiscretisation, SurfaceStaJoint};
 use super::sliding_surface::IntegralTerminalSurface;
 use super::step::{Buffers, Inputs, Law, LawParams, Shell};
@@ -123,6 +124,9 @@ impl Default for ItsmcStaParams {
         }
     }
 }
+
+/// No rule declared on a key: [`LawParams::validate`] checks them all.
+impl DeclaredRules for ItsmcStaParams {}
 
 impl LawParams for ItsmcStaParams {
     /// Checks every rule for an arm of `n` joints; the error names the parameter.

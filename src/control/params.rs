@@ -7,7 +7,8 @@ use crate::error::{check_len, rule, Result};
 
 /// Declares a controller's parameter struct: its fields, each
 /// `name: Type = default,` with its doc comment (`name: f64 = default =>
-/// rule,` adds the check [`rule`]`::rule` of that key to `check_rules()`,
+/// rule,` adds the check [`rule`]`::rule` of that key to
+/// [`DeclaredRules::check_rules`],
 /// in the fields' order), and the groups of the
 /// paper's keys it shares with the other controllers, each spelled out in
 /// place with Table I's defaults and the methods that build what the group
@@ -170,15 +171,14 @@ macro_rules! controller_params {
             }
         }
 
-        impl $name {
-            /// The rules declared on its fields (`=> positive`:
-            /// [`crate::error::rule::positive`]), in their order; the error
-            /// names the key.
-            pub fn check_rules(&self) -> $crate::error::Result<()> {
+        impl $crate::control::params::DeclaredRules for $name {
+            fn check_rules(&self) -> $crate::error::Result<()> {
                 $($($crate::error::rule::$rule(stringify!($field), self.$field)?;)?)*
                 Ok(())
             }
+        }
 
+        impl $name {
             $($imp)*
         }
     };
@@ -188,6 +188,17 @@ macro_rules! controller_params {
 }
 
 pub(crate) use controller_params;
+
+/// The rules declared on the keys of a parameter struct
+/// ([`controller_params!`]'s `name: f64 = default => rule,`): what
+/// [`LawParams::validate`] checks by default.
+pub trait DeclaredRules {
+    /// Checks the declared rules (`=> positive`: [`rule::positive`]) in the
+    /// keys' order; the error names the key. None declared: `Ok`.
+    fn check_rules(&self) -> Result<()> {
+        Ok(())
+    }
+}
 
 controller_params! {
     /// ITSMC parameters (eq. 5, 9). Table I: `w, kp, ki1, ki2, delta, gamma =

@@ -2,7 +2,7 @@
 //! the same keys as [`super::PpItsmcParams`]) and one switch per fix
 //! (`docs/pp_itsmc_robust.md`). Each fix is off with its value in brackets.
 
-use super::params::{controller_params, PpItsmcParams};
+use super::params::{controller_params, DeclaredRules, PpItsmcParams};
 use super::reaching_law::ReachingDiscretisation;
 use super::step::LawParams;
 use crate::design::Telling;

@@ -46,7 +46,7 @@
 
 use super::declared::Tuning;
 
-use super::params::controller_params;
+use super::params::{controller_params, DeclaredRules};
 use super::state::Stateless;
 use super::step::{Buffers, Inputs, Law, LawParams, Shell};
 use crate::error::{check_len, rule, Error, Result};

@@ -31,6 +31,7 @@ use serde::de::DeserializeOwned;
 use serde::Serialize;
 
 use super::declared::{Ablation, Tuning};
+use super::params::DeclaredRules;
 use super::state::{self, JointState};
 use super::{elapsed, indexed_blocks, Controller, Registered, StepInputs};
 use crate::design::Telling;
@@ -64,11 +65,14 @@ impl<'a> std::ops::Deref for Inputs<'a> {
 /// `[name]` table (`#[serde(deny_unknown_fields, default)]`, the default
 /// being the reference tuning) and its rules.
 pub trait LawParams:
-    Serialize + DeserializeOwned + Default + Clone + PartialEq + Debug + Send + Sync
+    DeclaredRules + Serialize + DeserializeOwned + Default + Clone + PartialEq + Debug + Send + Sync
 {
     /// Checks every rule for an arm of `n` joints, naming the bad parameter
-    /// (what [`Registered::validate`] and [`Shell::new`] apply).
-    fn validate(&self, n: usize) -> Result<()>;
+    /// (what [`Registered::validate`] and [`Shell::new`] apply); by default
+    /// the rules declared on its keys ([`DeclaredRules::check_rules`]).
+    fn validate(&self, _n: usize) -> Result<()> {
+        self.check_rules()
+    }
 }
 
 /// A control law on the nominal model, run by [`Shell`].
