@@ -44,7 +44,7 @@
 use super::declared::{Tuning, SURFACE_STA_TUNING};
 use serde::{Deserialize, Serialize};
 
-use super::params::DeclaredRules;
+use super::params::controller_params;
 use super::reaching_law::{AdaptiveSuperTwisting, ReachingDiscretisation, SurfaceStaJoint};
 use super::sliding_surface::IntegralTerminalSurface;
 use super::step::{Buffers, Inputs, Law, LawParams, Shell};
@@ -66,73 +66,28 @@ pub enum Matching {
     All,
 }
 
-/// ITSMC-STA parameters (Table I's values by default).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct ItsmcStaParams {
-    /// Kp.
-    pub kp: f64,
-    /// KI1.
-    pub ki1: f64,
-    /// KI2.
-    pub ki2: f64,
-    /// varpi, in (0, 1).
-    pub w: f64,
-    /// Adaptation rate eta (eq. 24).
-    pub eta: f64,
-    /// Adaptation dead band delta_s (eq. 24).
-    pub delta_s: f64,
-    /// alpha10 (eq. 23).
-    pub alpha10: f64,
-    /// alpha20 (eq. 23).
-    pub alpha20: f64,
-    /// alpha30 (eq. 23).
-    pub alpha30: f64,
-    /// alpha40 (eq. 23).
-    pub alpha40: f64,
-    /// phi(0) per joint.
-    pub phi0: Vec<f64>,
-    /// Which values are PP-ITSMC's, mapped to e-units by `xi_c`.
-    pub matched: Matching,
-    /// PP-ITSMC's psi(inf) per joint, rad, the matching's `xi_c` (unused
-    /// with `matched = "none"`).
-    pub psi_inf: Vec<f64>,
-    /// PP-ITSMC's lower band factor delta_l (eq. 14), for `xi_c`.
-    pub delta_l: f64,
-    /// PP-ITSMC's upper band factor delta_u (eq. 14), for `xi_c`.
-    pub delta_u: f64,
-}
-
-impl Default for ItsmcStaParams {
-    fn default() -> Self {
-        ItsmcStaParams {
-            kp: 20.0,
-            ki1: 0.02,
-            ki2: 0.01,
-            w: 0.5,
-            eta: 30.0,
-            delta_s: 0.01,
-            alpha10: 10.0,
-            alpha20: 10.0,
-            alpha30: 30.0,
-            alpha40: 200.0,
-            phi0: vec![1.0, 1.0, 1.0],
-            matched: Matching::All,
-            psi_inf: vec![0.005, 0.005, 0.005],
-            delta_l: 1.0,
-            delta_u: 1.0,
-        }
+controller_params! {
+    /// ITSMC-STA parameters (Table I's values by default).
+    pub struct ItsmcStaParams {
+        ..surface,
+        ..reaching,
+        /// Which values are PP-ITSMC's, mapped to e-units by `xi_c`.
+        matched: Matching = Matching::All,
+        /// PP-ITSMC's psi(inf) per joint, rad, the matching's `xi_c` (unused
+        /// with `matched = "none"`).
+        psi_inf: Vec<f64> = vec![0.005, 0.005, 0.005],
+        /// PP-ITSMC's lower band factor delta_l (eq. 14), for `xi_c`.
+        delta_l: f64 = 1.0,
+        /// PP-ITSMC's upper band factor delta_u (eq. 14), for `xi_c`.
+        delta_u: f64 = 1.0,
     }
 }
-
-/// No rule declared on a key: [`LawParams::validate`] checks them all.
-impl DeclaredRules for ItsmcStaParams {}
 
 impl LawParams for ItsmcStaParams {
     /// Checks every rule for an arm of `n` joints; the error names the parameter.
     fn validate(&self, n: usize) -> Result<()> {
-        self.surface(1.0)?;
-        self.reaching_law(1.0)?;
+        self.surface_at(1.0)?;
+        self.reaching_law_at(1.0)?;
         check_len("phi0", &self.phi0, n)?;
         for (i, &p) in self.phi0.iter().enumerate() {
             rule::positive(&format!("phi0[{i}]"), p)?;
@@ -152,8 +107,8 @@ impl LawParams for ItsmcStaParams {
                     "too small: the matching's xi_c = 2 / ((delta_l + delta_u) psi_inf) overflows",
                 ));
             }
-            self.surface(xi)?;
-            self.reaching_law(xi)?;
+            self.surface_at(xi)?;
+            self.reaching_law_at(xi)?;
         }
         Ok(())
     }
@@ -172,7 +127,7 @@ impl ItsmcStaParams {
 
     /// The surface of a joint whose `xi_c` is `xi`: `KI2 xi^(w - 1)` with
     /// `matched = "all"`.
-    fn surface(&self, xi: f64) -> Result<IntegralTerminalSurface> {
+    fn surface_at(&self, xi: f64) -> Result<IntegralTerminalSurface> {
         let ki2 = match self.matched {
             Matching::All => self.ki2 * xi.powf(self.w - 1.0),
             _ => self.ki2,
@@ -183,7 +138,7 @@ impl ItsmcStaParams {
     /// The reaching law of a joint whose `xi_c` is `xi`: `delta_s / xi`
     /// unless `matched = "none"`; `alpha10 / sqrt(xi)`, `alpha30 / xi` with
     /// `matched = "all"`.
-    fn reaching_law(&self, xi: f64) -> Result<AdaptiveSuperTwisting> {
+    fn reaching_law_at(&self, xi: f64) -> Result<AdaptiveSuperTwisting> {
         let (alpha10, alpha30) = match self.matched {
             Matching::All => (self.alpha10 / xi.sqrt(), self.alpha30 / xi),
             _ => (self.alpha10, self.alpha30),
@@ -243,10 +198,10 @@ impl Law for ItsmcStaLaw {
         let n = model.dof();
         Ok(ItsmcStaLaw {
             surface: (0..n)
-                .map(|i| params.surface(params.xi_c(i)))
+                .map(|i| params.surface_at(params.xi_c(i)))
                 .collect::<Result<_>>()?,
             reaching: (0..n)
-                .map(|i| params.reaching_law(params.xi_c(i)))
+                .map(|i| params.reaching_law_at(params.xi_c(i)))
                 .collect::<Result<_>>()?,
             params,
         })
