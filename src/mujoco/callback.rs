@@ -426,14 +426,12 @@ unsafe fn step_one(cache: &mut Cache, io: &StepIo) -> Call {
                 online::record(
                     &mut ud[lay.metrics..lay.total],
                     &reg.settings,
-                    &online::Sample {
-                        t,
-                        e,
-                        psi,
-                        band: &slot_cfg.band,
-                        widen,
-                        tau,
-                    },
+                    t,
+                    e,
+                    psi,
+                    &slot_cfg.band,
+                    widen,
+                    tau,
                 );
                 ud[slot::CALLS] = calls + 1.0;
             }

@@ -70,25 +70,6 @@ pub struct MetricSettings {
     pub delta_u: f64,
 }
 
-/// One control step's sample: the true error, the envelope it is judged
-/// by, the widening the controller stated and the torque.
-#[derive(Debug, Clone, Copy)]
-pub struct Sample<'a> {
-    /// Time, s.
-    pub t: f64,
-    /// True tracking error q - q_d per joint.
-    pub e: &'a [f64],
-    /// psi(t) per joint.
-    pub psi: &'a [PsiValue],
-    /// The settling band (psi_inf) per joint.
-    pub band: &'a [f64],
-    /// The widening W (rad) the controller states at this call, per joint
-    /// (0 for a law that never widens).
-    pub widen: &'a [f64],
-    /// The applied torque.
-    pub tau: &'a [f64],
-}
-
 /// The margin of `e` inside (−δl b, δu b) for the bound `b` (1 on the centre
 /// line, 0 on the edge, negative outside), with `b = ψ` or `b = ψ + W` on
 /// each side.
@@ -101,16 +82,21 @@ fn margin(e: f64, lower: f64, upper: f64) -> f64 {
     }
 }
 
-/// Adds one sample.
-pub fn record(acc: &mut [f64], settings: &MetricSettings, x: &Sample<'_>) {
-    let Sample {
-        t,
-        e,
-        psi,
-        band,
-        widen,
-        tau,
-    } = *x;
+/// Adds one control step's sample: the true error `e` (q - q_d), psi(t),
+/// the settling band `band` (psi_inf), the widening `widen` (W, rad) the
+/// controller states at this call (0 for a law that never widens) and the
+/// applied torque, per joint.
+#[allow(clippy::too_many_arguments)]
+pub fn record(
+    acc: &mut [f64],
+    settings: &MetricSettings,
+    t: f64,
+    e: &[f64],
+    psi: &[PsiValue],
+    band: &[f64],
+    widen: &[f64],
+    tau: &[f64],
+) {
     let n = e.len();
     let gb = n * f::LEN;
     let first = acc[gb + g::COUNT] == 0.0;
