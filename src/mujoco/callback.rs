@@ -154,19 +154,22 @@ struct HeldLoop {
     /// The loop's state as `state_into` writes it, or empty when unknown:
     /// a userdata state equal to it bit for bit needs no restore.
     held: Vec<f64>,
+    /// `closed_loop.state_len()`, fixed at construction (asked once).
+    state_len: usize,
+}
+
+/// The bits of `x`, for a comparison bit for bit in one `memcmp`.
+fn bits(x: &[f64]) -> &[u64] {
+    // SAFETY: f64 and u64 have the same size and alignment, and every bit
+    // pattern is a valid u64.
+    unsafe { std::slice::from_raw_parts(x.as_ptr().cast::<u64>(), x.len()) }
 }
 
 impl HeldLoop {
     /// Makes the loop hold `state`; skips the (validating) restore when it
     /// already does, which is every step of a simulation stepped in a row.
     fn restore(&mut self, state: &[f64]) -> crate::error::Result<()> {
-        let same = self.held.len() == state.len()
-            && self
-                .held
-                .iter()
-                .zip(state)
-                .all(|(a, b)| a.to_bits() == b.to_bits());
-        if same {
+        if bits(&self.held) == bits(state) {
             return Ok(());
         }
         self.held.clear();
@@ -366,8 +369,9 @@ unsafe fn step_one(cache: &mut Cache, io: &StepIo) -> Call {
     let held = loops[k].get_or_insert_with(|| HeldLoop {
         closed_loop: reg.slots[k].closed_loop.clone(),
         held: Vec::new(),
+        state_len: reg.slots[k].closed_loop.state_len(),
     });
-    let s_len = held.closed_loop.state_len();
+    let s_len = held.state_len;
     if s_len > lay.state_len {
         ud[slot::STATUS] = status::ERROR;
         ud[slot::EXIT_T] = t;
