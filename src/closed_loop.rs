@@ -363,8 +363,10 @@ impl ClosedLoop {
         out[c + 1] = self.t_last;
         let h = self.history.len();
         out[c + 2..c + 2 + h].copy_from_slice(&self.history);
-        out[c + 2 + h..c + 2 + h + self.dof()].copy_from_slice(&self.held_tau);
-        let b = self.base_state_len();
+        // `base_state_len()`, the controller's length asked once (held_tau
+        // has the loop's n values).
+        let b = c + 2 + h + self.held_tau.len();
+        out[c + 2 + h..b].copy_from_slice(&self.held_tau);
         self.sensing_state_into(&mut out[b..b + self.sensing_state_len()]);
     }
 
