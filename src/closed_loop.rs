@@ -464,20 +464,30 @@ impl ClosedLoop {
         check_finite("applied (plant effects)", &self.applied_new)?;
         let k = self.step_index;
         let cfg = &self.config;
-        for i in 0..n {
-            let (a, b) = (2 * i as u64, 2 * i as u64 + 1);
-            self.q_meas[i] = q[i]
-                + if cfg.noise_q > 0.0 {
-                    cfg.noise_q * gaussian(cfg.seed, k, a)
-                } else {
-                    0.0
-                };
-            self.qd_meas[i] = qd[i]
-                + if cfg.noise_qd > 0.0 {
-                    cfg.noise_qd * gaussian(cfg.seed, k, b)
-                } else {
-                    0.0
-                };
+        if cfg.noise_q > 0.0 || cfg.noise_qd > 0.0 {
+            for i in 0..n {
+                let (a, b) = (2 * i as u64, 2 * i as u64 + 1);
+                self.q_meas[i] = q[i]
+                    + if cfg.noise_q > 0.0 {
+                        cfg.noise_q * gaussian(cfg.seed, k, a)
+                    } else {
+                        0.0
+                    };
+                self.qd_meas[i] = qd[i]
+                    + if cfg.noise_qd > 0.0 {
+                        cfg.noise_qd * gaussian(cfg.seed, k, b)
+                    } else {
+                        0.0
+                    };
+            }
+        } else {
+            // The same sums without noise (`+ 0.0` as above: -0.0 becomes 0.0).
+            for (m, &x) in self.q_meas.iter_mut().zip(q) {
+                *m = x + 0.0;
+            }
+            for (m, &x) in self.qd_meas.iter_mut().zip(qd) {
+                *m = x + 0.0;
+            }
         }
         if let Some(enc) = &self.encoder {
             enc.quantise(&mut self.q_meas);
