@@ -194,7 +194,30 @@ pub struct StepInputs<'a> {
 impl StepInputs<'_> {
     /// Checks the inputs for `n` joints and a torque output of `tau_len`:
     /// `t` finite, then each array's length and finiteness, then `tau_len`.
+    #[inline]
     pub fn check(&self, n: usize, tau_len: usize) -> Result<()> {
+        // The common case in one branch-free pass: every length right and
+        // every value finite. Anything else takes the checks below, in their
+        // order, for the same error.
+        let arrays = [self.q, self.qd, self.q_ref, self.qd_ref, self.qdd_ref];
+        if tau_len == n && arrays.iter().all(|a| a.len() == n) {
+            let mut finite = self.t.is_finite();
+            for a in arrays {
+                for x in a {
+                    finite &= x.is_finite();
+                }
+            }
+            if finite {
+                return Ok(());
+            }
+        }
+        self.check_each(n, tau_len)
+    }
+
+    /// [`Self::check`] one input after the other, naming the first bad one.
+    #[cold]
+    #[inline(never)]
+    fn check_each(&self, n: usize, tau_len: usize) -> Result<()> {
         if !self.t.is_finite() {
             return Err(Error::NonFinite {
                 name: "t".into(),
