@@ -363,8 +363,10 @@ impl ClosedLoop {
         out[c + 1] = self.t_last;
         let h = self.history.len();
         out[c + 2..c + 2 + h].copy_from_slice(&self.history);
-        out[c + 2 + h..c + 2 + h + self.dof()].copy_from_slice(&self.held_tau);
-        let b = self.base_state_len();
+        // `base_state_len()`, the controller's length asked once (held_tau
+        // has the loop's n values).
+        let b = c + 2 + h + self.held_tau.len();
+        out[c + 2 + h..b].copy_from_slice(&self.held_tau);
         self.sensing_state_into(&mut out[b..b + self.sensing_state_len()]);
     }
 
@@ -462,20 +464,30 @@ impl ClosedLoop {
         check_finite("applied (plant effects)", &self.applied_new)?;
         let k = self.step_index;
         let cfg = &self.config;
-        for i in 0..n {
-            let (a, b) = (2 * i as u64, 2 * i as u64 + 1);
-            self.q_meas[i] = q[i]
-                + if cfg.noise_q > 0.0 {
-                    cfg.noise_q * gaussian(cfg.seed, k, a)
-                } else {
-                    0.0
-                };
-            self.qd_meas[i] = qd[i]
-                + if cfg.noise_qd > 0.0 {
-                    cfg.noise_qd * gaussian(cfg.seed, k, b)
-                } else {
-                    0.0
-                };
+        if cfg.noise_q > 0.0 || cfg.noise_qd > 0.0 {
+            for i in 0..n {
+                let (a, b) = (2 * i as u64, 2 * i as u64 + 1);
+                self.q_meas[i] = q[i]
+                    + if cfg.noise_q > 0.0 {
+                        cfg.noise_q * gaussian(cfg.seed, k, a)
+                    } else {
+                        0.0
+                    };
+                self.qd_meas[i] = qd[i]
+                    + if cfg.noise_qd > 0.0 {
+                        cfg.noise_qd * gaussian(cfg.seed, k, b)
+                    } else {
+                        0.0
+                    };
+            }
+        } else {
+            // The same sums without noise (`+ 0.0` as above: -0.0 becomes 0.0).
+            for (m, &x) in self.q_meas.iter_mut().zip(q) {
+                *m = x + 0.0;
+            }
+            for (m, &x) in self.qd_meas.iter_mut().zip(qd) {
+                *m = x + 0.0;
+            }
         }
         if let Some(enc) = &self.encoder {
             enc.quantise(&mut self.q_meas);
