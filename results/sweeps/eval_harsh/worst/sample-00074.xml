@@ -1,13 +1,13 @@
 <!--
   prescribed sweep 'held-out: the harsh family with torque limits, one frozen design' (eval_harsh.toml), sample 74 of 360, seed 1901
-  sampled parameters: mass_scale = 1.9731575685588498, com_shift_1_x = -0.007890646309962345, com_shift_1_y = 0.005599601005028575, com_shift_1_z = 0.009746906362566364, com_shift_2_x = -0.005113993764537336, com_shift_2_y = 0.012277028029534573, com_shift_2_z = 0.0014015440789590294, com_shift_3_x = -0.0016805059180407275, com_shift_3_y = -0.003188444315193629, com_shift_3_z = 0.010348624147986398, payload_mass = 2.729878644411876, damping = 0.0, armature = 0.0, frictionloss = 0.0, plant.friction_scale = 0.5120296022150355, plant.disturbance_scale = 1.7483470460861088, plant.frequency_scale = 1.6354702257084301, loop.noise_q = 0.0, loop.noise_qd = 0.0, loop.delay_steps = 1.0, loop.torque_limit = 300.0
+  sampled parameters: mass_scale = 1.9731575685588498, com_shift_1_x = -0.007890646309962345, com_shift_1_y = 0.005599601005028575, com_shift_1_z = 0.009746906362566364, com_shift_2_x = -0.005113993764537336, com_shift_2_y = 0.012277028029534573, com_shift_2_z = 0.0014015440789590294, com_shift_3_x = -0.0016805059180407275, com_shift_3_y = -0.003188444315193629, com_shift_3_z = 0.010348624147986398, payload_mass = 2.729878644411876, damping = 0.0, armature = 0.0, frictionloss = 0.0, plant.friction_scale = 0.5120296022150355, plant.disturbance_scale = 1.7483470460861088, plant.frequency_scale = 1.6354702257084304, loop.noise_q = 0.0, loop.noise_qd = 0.0, loop.delay_steps = 1.0, loop.torque_limit = 300.0
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
        friction_scale = 0.5120296022150355
        disturbance_scale = 1.7483470460861088
-       frequency_scale = 1.6354702257084301
+       frequency_scale = 1.6354702257084304
        
        [friction_model]
        coulomb = [0.01, 0.01, 0.01]
@@ -26,7 +26,7 @@
   <option timestep="0.001">
     <flag contact="disable" autoreset="disable" />
   </option>
-  <size nuserdata="353" nkey="1" />
+  <size nuserdata="359" nkey="1" />
   <default>
     <joint limited="false" />
     <geom contype="0" conaffinity="0" group="1" density="0" />

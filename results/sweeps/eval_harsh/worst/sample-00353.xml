@@ -1,13 +1,13 @@
 <!--
   prescribed sweep 'held-out: the harsh family with torque limits, one frozen design' (eval_harsh.toml), sample 353 of 360, seed 1901
-  sampled parameters: mass_scale = 1.9852636745335737, com_shift_1_x = 0.001725595373721347, com_shift_1_y = 0.0007154511646098439, com_shift_1_z = -0.00801328569615829, com_shift_2_x = 0.01321885247313101, com_shift_2_y = 0.01557516863156926, com_shift_2_z = -0.0003569803586965477, com_shift_3_x = -0.0013268545788004337, com_shift_3_y = 0.000596368093172075, com_shift_3_z = -0.005793916645505683, payload_mass = 4.257560528738023, damping = 0.0, armature = 0.0, frictionloss = 0.0, plant.friction_scale = 0.834187777771908, plant.disturbance_scale = 1.5825010121323038, plant.frequency_scale = 0.6054951182488789, loop.noise_q = 1e-05, loop.noise_qd = 1e-05, loop.delay_steps = 2.0, loop.torque_limit = 200.0
+  sampled parameters: mass_scale = 1.9852636745335737, com_shift_1_x = 0.001725595373721347, com_shift_1_y = 0.0007154511646098439, com_shift_1_z = -0.00801328569615829, com_shift_2_x = 0.01321885247313101, com_shift_2_y = 0.01557516863156926, com_shift_2_z = -0.0003569803586965477, com_shift_3_x = -0.0013268545788004337, com_shift_3_y = 0.000596368093172075, com_shift_3_z = -0.005793916645505683, payload_mass = 4.257560528738023, damping = 0.0, armature = 0.0, frictionloss = 0.0, plant.friction_scale = 0.834187777771908, plant.disturbance_scale = 1.5825010121323038, plant.frequency_scale = 0.605495118248879, loop.noise_q = 1e-05, loop.noise_qd = 1e-05, loop.delay_steps = 2.0, loop.torque_limit = 200.0
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
        friction_scale = 0.834187777771908
        disturbance_scale = 1.5825010121323038
-       frequency_scale = 0.6054951182488789
+       frequency_scale = 0.605495118248879
        
        [friction_model]
        coulomb = [0.01, 0.01, 0.01]
@@ -26,7 +26,7 @@
   <option timestep="0.001">
     <flag contact="disable" autoreset="disable" />
   </option>
-  <size nuserdata="353" nkey="1" />
+  <size nuserdata="359" nkey="1" />
   <default>
     <joint limited="false" />
     <geom contype="0" conaffinity="0" group="1" density="0" />

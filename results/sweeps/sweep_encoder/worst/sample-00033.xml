@@ -1,11 +1,11 @@
 <!--
   prescribed sweep "17-bit encoder, q' estimated, 1 ms" (sweep_encoder.toml), sample 33 of 400, seed 17
-  sampled parameters: mass_scale = 1.9514016950790032, com_shift_1_x = 0.004990418328640239, com_shift_1_y = -0.0016802889078212024, com_shift_1_z = -0.000645792655623609, com_shift_2_x = -0.000671000718664496, com_shift_2_y = -0.008972188159189739, com_shift_2_z = -0.007408589231434577, com_shift_3_x = 0.015059282417097891, com_shift_3_y = 0.004829232956727058, com_shift_3_z = -0.01240482964304923, payload_mass = 4.119745535271413, damping = 0.0, armature = 0.0, frictionloss = 0.0, plant.friction_scale = 0.821991983646644, plant.disturbance_scale = 1.1452569773970283, plant.frequency_scale = 0.7518804651423237, loop.encoder_counts = 131072.0, loop.qd_estimator = 1.0, pp_itsmc_robust.plant_gain_min = 0.28
+  sampled parameters: mass_scale = 1.9514016950790032, com_shift_1_x = 0.004990418328640239, com_shift_1_y = -0.0016802889078212024, com_shift_1_z = -0.000645792655623609, com_shift_2_x = -0.000671000718664496, com_shift_2_y = -0.008972188159189739, com_shift_2_z = -0.007408589231434577, com_shift_3_x = 0.015059282417097891, com_shift_3_y = 0.004829232956727058, com_shift_3_z = -0.01240482964304923, payload_mass = 4.119745535271413, damping = 0.0, armature = 0.0, frictionloss = 0.0, plant.friction_scale = 0.8219919836466442, plant.disturbance_scale = 1.1452569773970283, plant.frequency_scale = 0.7518804651423237, loop.encoder_counts = 131072.0, loop.qd_estimator = 1.0, pp_itsmc_robust.plant_gain_min = 0.28
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
-       friction_scale = 0.821991983646644
+       friction_scale = 0.8219919836466442
        disturbance_scale = 1.1452569773970283
        frequency_scale = 0.7518804651423237
        
@@ -26,7 +26,7 @@
   <option timestep="0.001">
     <flag contact="disable" autoreset="disable" />
   </option>
-  <size nuserdata="329" nkey="1" />
+  <size nuserdata="335" nkey="1" />
   <default>
     <joint limited="false" />
     <geom contype="0" conaffinity="0" group="1" density="0" />

@@ -1,11 +1,11 @@
 <!--
   prescribed sweep "17-bit encoder and q' estimated, with sweep_harsh's noise and delay" (sweep_encoder_harsh.toml), sample 35 of 480, seed 21
-  sampled parameters: mass_scale = 1.9551922337199206, com_shift_1_x = -0.0039899692084848885, com_shift_1_y = 0.003982227925960308, com_shift_1_z = 0.006389849081811603, com_shift_2_x = -0.007672131183907296, com_shift_2_y = -0.0005375948730715367, com_shift_2_z = -0.004129385606101461, com_shift_3_x = 0.002302572498969004, com_shift_3_y = 0.0012250978644270311, com_shift_3_z = -0.017091548325645797, payload_mass = 4.47212251157613, damping = 0.0, armature = 0.0, frictionloss = 0.0, plant.friction_scale = 1.9013123510794792, plant.disturbance_scale = 2.715280156946082, plant.frequency_scale = 1.5173145873135794, loop.noise_q = 1e-05, loop.delay_steps = 2.0, loop.encoder_counts = 131072.0, loop.qd_estimator = 0.0, pp_itsmc_robust.plant_gain_min = 0.28
+  sampled parameters: mass_scale = 1.9551922337199206, com_shift_1_x = -0.0039899692084848885, com_shift_1_y = 0.003982227925960308, com_shift_1_z = 0.006389849081811603, com_shift_2_x = -0.007672131183907296, com_shift_2_y = -0.0005375948730715367, com_shift_2_z = -0.004129385606101461, com_shift_3_x = 0.002302572498969004, com_shift_3_y = 0.0012250978644270311, com_shift_3_z = -0.017091548325645797, payload_mass = 4.47212251157613, damping = 0.0, armature = 0.0, frictionloss = 0.0, plant.friction_scale = 1.9013123510794794, plant.disturbance_scale = 2.715280156946082, plant.frequency_scale = 1.5173145873135794, loop.noise_q = 1e-05, loop.delay_steps = 2.0, loop.encoder_counts = 131072.0, loop.qd_estimator = 0.0, pp_itsmc_robust.plant_gain_min = 0.28
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
-       friction_scale = 1.9013123510794792
+       friction_scale = 1.9013123510794794
        disturbance_scale = 2.715280156946082
        frequency_scale = 1.5173145873135794
        
@@ -26,7 +26,7 @@
   <option timestep="0.001">
     <flag contact="disable" autoreset="disable" />
   </option>
-  <size nuserdata="353" nkey="1" />
+  <size nuserdata="359" nkey="1" />
   <default>
     <joint limited="false" />
     <geom contype="0" conaffinity="0" group="1" density="0" />

@@ -1,11 +1,11 @@
 <!--
   prescribed sweep "17-bit encoder and q' estimated, with sweep_harsh's noise and delay" (sweep_encoder_harsh.toml), sample 57 of 480, seed 21
-  sampled parameters: mass_scale = 0.9387712039199676, com_shift_1_x = 0.0014473500642119678, com_shift_1_y = 0.010711923256099345, com_shift_1_z = -0.009156919695640288, com_shift_2_x = 0.021408281943330058, com_shift_2_y = -0.007072047621861346, com_shift_2_z = -0.0028171965647662708, com_shift_3_x = 0.00023505792010454913, com_shift_3_y = -0.014059995041243317, com_shift_3_z = -0.002719153605139085, payload_mass = 0.18869499499036435, damping = 0.0, armature = 0.0, frictionloss = 0.0, plant.friction_scale = 1.284405559112745, plant.disturbance_scale = 0.4197219779420167, plant.frequency_scale = 0.5294803965414966, loop.noise_q = 1e-05, loop.delay_steps = 0.0, loop.encoder_counts = 131072.0, loop.qd_estimator = 0.0, pp_itsmc_robust.plant_gain_min = 0.28
+  sampled parameters: mass_scale = 0.9387712039199676, com_shift_1_x = 0.0014473500642119678, com_shift_1_y = 0.010711923256099345, com_shift_1_z = -0.009156919695640288, com_shift_2_x = 0.021408281943330058, com_shift_2_y = -0.007072047621861346, com_shift_2_z = -0.0028171965647662708, com_shift_3_x = 0.00023505792010454913, com_shift_3_y = -0.014059995041243317, com_shift_3_z = -0.002719153605139085, payload_mass = 0.18869499499036435, damping = 0.0, armature = 0.0, frictionloss = 0.0, plant.friction_scale = 1.2844055591127452, plant.disturbance_scale = 0.4197219779420167, plant.frequency_scale = 0.5294803965414966, loop.noise_q = 1e-05, loop.delay_steps = 0.0, loop.encoder_counts = 131072.0, loop.qd_estimator = 0.0, pp_itsmc_robust.plant_gain_min = 0.28
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
-       friction_scale = 1.284405559112745
+       friction_scale = 1.2844055591127452
        disturbance_scale = 0.4197219779420167
        frequency_scale = 0.5294803965414966
        
@@ -26,7 +26,7 @@
   <option timestep="0.001">
     <flag contact="disable" autoreset="disable" />
   </option>
-  <size nuserdata="353" nkey="1" />
+  <size nuserdata="359" nkey="1" />
   <default>
     <joint limited="false" />
     <geom contype="0" conaffinity="0" group="1" density="0" />

@@ -26,7 +26,7 @@
   <option timestep="0.001">
     <flag contact="disable" autoreset="disable" />
   </option>
-  <size nuserdata="353" nkey="1" />
+  <size nuserdata="359" nkey="1" />
   <default>
     <joint limited="false" />
     <geom contype="0" conaffinity="0" group="1" density="0" />
@@ -52,7 +52,7 @@
         <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
         <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
         <body name="link3" pos="0.6 0 0">
-          <inertial pos="0.3021429801340668 -0.012511126630050915 0.0012366968616792022" mass="12.357103760037324" fullinertia="0.009531059006995466 0.41060305214055987 0.41069379213692925 -0.0021815967808705102 0.0002156459583641054 9.057949661775238e-06" />
+          <inertial pos="0.3021429801340668 -0.012511126630050915 0.0012366968616792022" mass="12.357103760037324" fullinertia="0.009531059006995458 0.41060305214055987 0.41069379213692925 -0.0021815967808705102 0.0002156459583641054 9.057949661775238e-06" />
           <joint name="joint3" axis="0 -1 0" />
           <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
           <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />

@@ -1,13 +1,13 @@
 <!--
-  prescribed sweep "sensing: encoder, q' estimator, control period" (sweep_sensing.toml), sample 122 of 360, seed 12
-  sampled parameters: mass_scale = 1.4448046765040892, com_shift_1_x = 0.003807652568973602, com_shift_1_y = -0.0013313474814941884, com_shift_1_z = -0.00860858386961946, com_shift_2_x = -0.010104217364437278, com_shift_2_y = 0.01446418758717283, com_shift_2_z = 0.010933730102914081, com_shift_3_x = -0.01046569204584614, com_shift_3_y = 0.0009436942329036748, com_shift_3_z = 0.004180964357004364, payload_mass = 4.592284245669271, damping = 0.0, armature = 0.0, frictionloss = 0.0, plant.friction_scale = 1.1046688018304103, plant.disturbance_scale = 2.4919129995905354, plant.frequency_scale = 1.5149003631331486, loop.control_period = 2.0, loop.encoder_counts = inf, loop.qd_estimator = 2.0, pp_itsmc_robust.plant_gain_min = 0.28
+  prescribed sweep 'held-out: the harsh family with torque limits, kept or back on the true error' (eval_harsh_back.toml), sample 185 of 360, seed 1931
+  sampled parameters: mass_scale = 1.7575489051380688, com_shift_1_x = -0.0046261928278102365, com_shift_1_y = 0.00038559377600513986, com_shift_1_z = 0.004302741734455904, com_shift_2_x = -0.006090737392794493, com_shift_2_y = -0.009420343633242404, com_shift_2_z = -0.017092469724704802, com_shift_3_x = -0.004435418597864726, com_shift_3_y = 0.00093568981759568, com_shift_3_z = -0.0014125369614403063, payload_mass = 3.93555358205151, damping = 0.0, armature = 0.0, frictionloss = 0.0, plant.friction_scale = 0.7890878473247085, plant.disturbance_scale = 0.8816749550148444, plant.frequency_scale = 1.6175607499656388, loop.noise_q = 1e-06, loop.noise_qd = 0.0, loop.delay_steps = 2.0, loop.torque_limit = 200.0
   friction model: paper
   injected effects (qfrc_applied, not in this file):
          friction = true
        disturbance = true
-       friction_scale = 1.1046688018304103
-       disturbance_scale = 2.4919129995905354
-       frequency_scale = 1.5149003631331486
+       friction_scale = 0.7890878473247085
+       disturbance_scale = 0.8816749550148444
+       frequency_scale = 1.6175607499656388
        
        [friction_model]
        coulomb = [0.01, 0.01, 0.01]
@@ -18,15 +18,15 @@
        frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
        state_gain = [3.0, 2.0, 3.0]
        state_exponent = 0.8
-  loop (not in this file): noise_q = 0.0, noise_qd = 0.0, delay_steps = 0, control_period = 2, seed = 225860346646958, qd_estimator = 'levant', qd_filter_hz = 50.0, levant_lipschitz = 100.0, levant_lambda0 = 1.1, levant_lambda1 = 1.5
-  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 122
+  loop (not in this file): noise_q = 1e-06, noise_qd = 0.0, delay_steps = 2, torque_limit = 200.0, control_period = 1, seed = 954577368802348, qd_estimator = 'measured', qd_filter_hz = 50.0, levant_lipschitz = 100.0, levant_lambda0 = 1.1, levant_lambda1 = 1.5
+  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 185
 -->
 <mujoco model="arm3dof">
   <compiler angle="radian" inertiafromgeom="false" autolimits="false" />
   <option timestep="0.001">
     <flag contact="disable" autoreset="disable" />
   </option>
-  <size nuserdata="329" nkey="1" />
+  <size nuserdata="359" nkey="1" />
   <default>
     <joint limited="false" />
     <geom contype="0" conaffinity="0" group="1" density="0" />
@@ -43,16 +43,16 @@
   <worldbody>
     <geom name="base_plate" size="0.14 0.01" pos="0 0 0.01" type="cylinder" material="base_mat" />
     <body name="link1">
-      <inertial pos="0.003807652568973602 -0.0013313474814941884 0.21639141613038054" mass="28.896093530081785" diaginertia="0.533855327968261 0.533855327968261 0.0924674992962617" />
+      <inertial pos="-0.0046261928278102365 0.00038559377600513986 0.22930274173445592" mass="35.15097810276138" diaginertia="0.6494143204485164 0.6494143204485164 0.11248312992883641" />
       <joint name="joint1" />
       <geom name="link1_geom" size="0.08 0.225" pos="0 0 0.225" quat="0 1 0 0" type="cylinder" material="link1_mat" />
       <body name="link2" pos="0 0 0.45">
-        <inertial pos="0.2898957826355627 0.01446418758717283 0.010933730102914081" mass="21.67207014756134" diaginertia="0.02709008768445167 0.663707148269066 0.663707148269066" />
+        <inertial pos="0.2939092626072055 -0.009420343633242404 -0.017092469724704802" mass="26.363233577071032" diaginertia="0.03295404197133879 0.8073740282978004 0.8073740282978004" />
         <joint name="joint2" axis="0 -1 0" />
         <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
         <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
         <body name="link3" pos="0.6 0 0">
-          <inertial pos="0.3644146609060519 0.0007160872571607223 0.003172569243622364" mass="19.04033101071016" fullinertia="0.01162245461830961 0.7751665568374849 0.7751087462633138 0.0010209590483940196 0.004523280149929873 -1.374900190474557e-05" />
+          <inertial pos="0.35126257440894887 0.0007645006532171681 -0.0011541062106343624" mass="21.5110426334322" fullinertia="0.01406962229123233 0.8323190404600709 0.832315439892139 0.0009159649768398386 -0.0013827599283870412 4.249946971118166e-06" />
           <joint name="joint3" axis="0 -1 0" />
           <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
           <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />
