@@ -198,10 +198,16 @@ pub struct Finished {
     pub control_energy: Vec<f64>,
     /// max |tau|.
     pub peak_torque: Vec<f64>,
-    /// min over t of the margin against the widened envelope psi + W on
-    /// the true error (`envelope_margin`, up to rounding, for a law that
-    /// never widens).
-    pub widened_envelope_margin: Vec<f64>,
+    /// The true error against the widened envelope (issue #19, point 3).
+    pub widened: Widened,
+}
+
+/// The true error against the widened envelope psi + W, per joint.
+#[derive(Debug, Clone, Default)]
+pub struct Widened {
+    /// min over t of the margin against psi + W (`envelope_margin`, up to
+    /// rounding, for a law that never widens).
+    pub margin: Vec<f64>,
     /// The last time the true error stood outside psi by more than
     /// WIDEN_RETURNED psi_inf (-1: never).
     pub t_outside: Vec<f64>,
@@ -258,9 +264,8 @@ pub fn finish(acc: &[f64], n: usize) -> Finished {
             f64::NAN
         });
         let seen = |x: f64| if count > 0.0 { x } else { f64::NAN };
-        out.widened_envelope_margin
-            .push(seen(a[f::MIN_MARGIN_WIDENED]));
-        out.t_outside.push(seen(a[f::T_OUTSIDE]));
+        out.widened.margin.push(seen(a[f::MIN_MARGIN_WIDENED]));
+        out.widened.t_outside.push(seen(a[f::T_OUTSIDE]));
     }
     out
 }

@@ -461,8 +461,8 @@ pub fn instep_metrics<'py>(
             &f.chattering_ss,
             &f.control_energy,
             &f.peak_torque,
-            &f.widened_envelope_margin,
-            &f.t_outside,
+            &f.widened.margin,
+            &f.widened.t_outside,
         ]) {
             c.extend_from_slice(v);
         }
