@@ -150,6 +150,7 @@ from .schema import (
     FRICTION_MODELS,
     MAP_COLORS,
     ParamSpec,
+    SweepConfigError,
     SweepFile,
     SweepTable,
     toml_key,
@@ -173,10 +174,6 @@ __all__ = [
 ]
 
 DEFAULT_EXPERIMENT = CONFIGS_DIR / "paper.toml"
-
-
-class SweepConfigError(ValueError):
-    """A sweep file that cannot be used: the message names file, line and key."""
 
 
 # --------------------------------------------------------------------------

@@ -37,7 +37,7 @@ import tomli_w
 from pydantic import ValidationError
 
 from .parameters import PATHS, ParamInfo, g
-from .schema import ParamSpec, path_param, validation_messages
+from .schema import CONTROLLER_LABELS, ParamSpec, SweepConfigError, path_param, validation_messages
 
 __all__ = ["PATH_STREAM_BASE", "SAMPLED_TABLES", "ABLATION_KEY", "NO_ABLATION", "path_info", "apply",
            "sample_experiment", "path_params", "ablations"]
@@ -158,7 +158,6 @@ def path_params(tables: dict[str, dict[str, Any]], exp: dict[str, Any], controll
     each checked by the Rust schema at every support value (its error names
     the key). ``design`` is the sweep's (``"loop"``, a table or None)."""
     from .._core import ExperimentConfig
-    from .config import CONTROLLER_LABELS, SweepConfigError
 
     out: list[ParamSpec] = []
     default_loop = _default_loop()

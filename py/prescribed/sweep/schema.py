@@ -15,7 +15,9 @@ context, ``{"n": n}``).
 lines ``FILE, line N: dotted.key: message``: pydantic's ``loc`` is mapped
 back onto the keys the document actually has (dropping the union's tags),
 and the line comes from the Rust TOML parser's spans
-(:func:`prescribed._core.locate_key`).
+(:func:`prescribed._core.locate_key`). :class:`SweepConfigError`, a sweep
+file that cannot be used, is defined here, below :mod:`~prescribed.sweep.paths`
+and :mod:`~prescribed.sweep.config` (which hands it on).
 """
 
 from __future__ import annotations
@@ -55,6 +57,7 @@ __all__ = [
     "ParamSpec",
     "Params",
     "ReportTable",
+    "SweepConfigError",
     "SweepFile",
     "SweepTable",
     "Uniform",
@@ -69,6 +72,10 @@ MAP_COLORS = ("envelope_ratio", "held_fraction")
 FRICTION_MODELS = ("paper", "mujoco")
 #: The tables of a sweep file.
 TABLES = ("sweep", "params", "report", "design")
+
+
+class SweepConfigError(ValueError):
+    """A sweep file that cannot be used: the message names file, line and key."""
 
 
 def fail(message: str, *key: str | int) -> PydanticCustomError:
