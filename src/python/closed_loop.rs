@@ -54,7 +54,7 @@ fn bind_data(data: &Bound<'_, PyAny>, n: usize) -> PyResult<DataView> {
             data.get_type().name()?
         )));
     }
-    let running = super::instep::running_version(py)?;
+    let running = super::mujoco_version::running_version(py)?;
     let table = layout::table(running).map_err(|e| {
         ConfigError::new_err(format!(
             "ClosedLoop.bind reads mjData at compiled struct offsets: {e}; call \

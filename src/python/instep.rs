@@ -11,6 +11,7 @@ use super::arrays::{contiguous_f64, rows_to_py, vec_to_py};
 use super::closed_loop::PyClosedLoop;
 use super::controller::PyController;
 use super::errors::{input_error, ConfigError};
+use super::mujoco_version::running_version;
 use crate::control::Controller;
 use crate::mujoco::callback::{self, Registry, Slot};
 use crate::mujoco::layout;
@@ -24,15 +25,6 @@ pub fn instep_check_version(running: i32) -> PyResult<()> {
     layout::table(running)
         .map(|_| ())
         .map_err(ConfigError::new_err)
-}
-
-/// The running MuJoCo's `mj_version()` (through the `mujoco` module, so a
-/// test may stand another release in).
-pub(crate) fn running_version(py: Python<'_>) -> PyResult<i32> {
-    py.import("mujoco")?
-        .getattr("mj_version")?
-        .call0()?
-        .extract()
 }
 
 /// `mujoco.mjtIntegrator.mjINT_RK4` as an int (a pybind11 enum, no int subclass).

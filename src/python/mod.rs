@@ -15,6 +15,7 @@ mod errors;
 mod external;
 mod instep;
 mod kwargs;
+mod mujoco_version;
 mod robust;
 mod toml_keys;
 mod trajectory;
