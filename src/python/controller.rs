@@ -159,7 +159,7 @@ impl PyController {
     }
 
     /// The PP-ITSMC inside, for the methods only PP-ITSMC has.
-    fn pp(&self) -> PyResult<&PpItsmc> {
+    pub(crate) fn pp(&self) -> PyResult<&PpItsmc> {
         match &self.inner {
             AnyController::PpItsmc(c) => Ok(c),
             other => Err(input_error(format!(
@@ -383,11 +383,6 @@ impl PyItsmc {
 
 #[pymethods]
 impl PyPpItsmc {
-    /// The super-twisting gain condition: dict with lhs, rhs, holds, message.
-    fn gain_condition<'py>(slf: PyRef<'py, Self>, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        super::diagnostics::gain_condition_dict(py, slf.as_super().pp()?.gain_condition())
-    }
-
     /// psi_i(t) for every time in `times`, (N, n) (eq. 13).
     fn psi<'py>(
         slf: PyRef<'py, Self>,

@@ -20,7 +20,7 @@ use crate::model::SerialChain;
 use crate::performance::PerformanceFunction;
 
 /// The gain condition as a dict: lhs, rhs, holds, message.
-pub(crate) fn gain_condition_dict(py: Python<'_>, g: GainCondition) -> PyResult<Bound<'_, PyDict>> {
+fn gain_condition_dict(py: Python<'_>, g: GainCondition) -> PyResult<Bound<'_, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("lhs", g.lhs)?;
     d.set_item("rhs", g.rhs)?;
@@ -347,6 +347,14 @@ macro_rules! diagnostics_methods {
 
 diagnostics_methods!(PyPpItsmc);
 diagnostics_methods!(PyPpItsmcRobust);
+
+#[pymethods]
+impl PyPpItsmc {
+    /// The super-twisting gain condition: dict with lhs, rhs, holds, message.
+    fn gain_condition<'py>(slf: PyRef<'py, Self>, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        gain_condition_dict(py, slf.as_super().pp()?.gain_condition())
+    }
+}
 
 #[pymethods]
 impl PyPpItsmcRobust {
