@@ -23,6 +23,8 @@ use serde::Serialize;
 
 use crate::closed_loop::{LoopConfig, TorqueLimit};
 use crate::control::registry::AnyParams;
+use crate::control::telling::DesignFigures;
+pub use crate::control::telling::{Telling, Told};
 use crate::error::{Error, Result};
 
 /// The word that stands for the robot file's own torque limits.
@@ -277,80 +279,21 @@ impl DesignSpec {
     }
 }
 
-/// The figures of a design a controller can be told, computed once from
-/// `[design]` by [`Telling::told`] (each controller's [`Law::tell`] takes
-/// what it needs; `docs/experiment.md`).
-///
-/// [`Law::tell`]: crate::control::step::Law::tell
-#[derive(Debug, Clone, PartialEq)]
-pub struct Told {
-    /// Number of joints.
-    pub n: usize,
-    /// The simulation step, s.
-    pub dt: f64,
-    /// Noise figure of the measured q per joint, rad
-    /// ([`LoopConfig::sensor_figures`]: noise and quantisation).
-    pub sigma_q: Vec<f64>,
-    /// Noise figure of the q' the controller sees per joint, rad/s (the
-    /// estimator's figure).
-    pub sigma_qd: Vec<f64>,
-    /// The measurement delay, simulation steps.
-    pub delay_steps: usize,
-    /// The control period, simulation steps.
-    pub control_period: usize,
-    /// The control period h, s: the period the controller is designed for.
-    pub period: f64,
-    /// The latency in control periods: the delay plus, with the difference
-    /// estimator, its lag `1/(2 pi f_c) + h/2` (not rounded).
-    pub lag: f64,
-    /// The measurement's age, the delay in whole control periods (rounded).
-    pub age: usize,
-    /// The torque limit per joint as told (`inf`: that joint unlimited; a
-    /// single number is given to every joint; a list is as written, its
-    /// length checked by the loop); `None`: no limit told.
-    pub torque_limit: Option<Vec<f64>>,
-    /// The stated bound on the model error (`None`: not stated).
-    pub plant_gain_min: Option<f64>,
-}
-
-/// What one controller is told: the design, the arm's joint count, the
-/// simulation step and the keys the file's own table of that controller
-/// sets (those are left as written). The figures ([`Told`]) are computed
-/// on demand, so a controller that reads no design is never refused for
-/// one.
-#[derive(Debug, Clone, Copy)]
-pub struct Telling<'a> {
-    design: &'a Design,
-    given: &'a [String],
-    n: usize,
-    dt: f64,
-}
-
-impl Telling<'_> {
-    /// Whether parameter `key` is the design's to set (the file's own table
-    /// does not set it).
-    pub fn tells(&self, key: &str) -> bool {
-        !self.given.iter().any(|g| g == key)
-    }
-
-    /// The simulation step, s.
-    pub fn dt(&self) -> f64 {
-        self.dt
-    }
-
+/// The figures behind [`Telling::told`]: the told loop's for this arm and
+/// step.
+impl DesignFigures for Design {
     /// The design's figures for this arm and step. Refused while the told
     /// torque limit is `"model"` (unresolved), or when the told loop is
     /// invalid for `n` joints.
-    pub fn told(&self) -> Result<Told> {
-        if self.design.told.model_limits {
+    fn figures(&self, n: usize, dt: f64) -> Result<Told> {
+        if self.told.model_limits {
             return Err(Error::invalid(
                 "design.torque_limit",
                 MODEL_LIMITS,
                 "must be resolved against the plant's file before a controller is built",
             ));
         }
-        let (n, dt) = (self.n, self.dt);
-        let told = &self.design.told.config;
+        let told = &self.told.config;
         let fig = told.sensor_figures(n, dt)?;
         let period = told.control_period;
         let h = period as f64 * dt;
@@ -374,7 +317,7 @@ impl Telling<'_> {
             lag,
             age,
             torque_limit,
-            plant_gain_min: self.design.plant_gain_min,
+            plant_gain_min: self.plant_gain_min,
         })
     }
 }
@@ -391,12 +334,7 @@ impl Design {
     ///
     /// [`Law::tell`]: crate::control::step::Law::tell
     pub fn tell(&self, params: &mut AnyParams, given: &[String], n: usize, dt: f64) -> Result<()> {
-        params.tell(&Telling {
-            design: self,
-            given,
-            n,
-            dt,
-        })
+        params.tell(&Telling::new(self, given, n, dt))
     }
 }
 

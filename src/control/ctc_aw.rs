@@ -47,8 +47,8 @@ use super::params::controller_params;
 
 use super::ctc::CtcParams;
 use super::step::{Buffers, Inputs, Law, LawParams, Shell};
+use super::telling::Telling;
 use crate::closed_loop::TorqueLimit;
-use crate::design::Telling;
 use crate::error::{Error, Result};
 use crate::model::SerialChain;
 

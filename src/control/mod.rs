@@ -28,6 +28,7 @@ pub mod saturation_compensator;
 pub mod sliding_surface;
 pub mod state;
 pub mod surface_loop;
+pub mod telling;
 
 // Baselines (issue #10).
 pub mod asta_stp;
@@ -41,7 +42,7 @@ pub mod step;
 
 pub use external::External;
 pub use itsmc::Itsmc;
-pub use params::{GainCondition, ItsmcParams, PpItsmcParams};
+pub use params::{GainCondition, ItsmcParams, LawParams, PpItsmcParams};
 pub use pp_itsmc::PpItsmc;
 pub use pp_itsmc_robust::PpItsmcRobust;
 pub use pp_itsmc_robust_params::PpItsmcRobustParams;
@@ -49,7 +50,6 @@ pub use reaching_law::{AdaptiveSuperTwisting, ReachingDiscretisation};
 pub use registered::Registered;
 pub use registry::{AnyController, AnyParams};
 pub use sliding_surface::IntegralTerminalSurface;
-pub use step::LawParams;
 
 pub use asta_stp::{AstaStp, AstaStpParams};
 pub use bl_smc::{BlSmc, BlSmcParams};

@@ -1,8 +1,12 @@
 //! Controller parameters as serde structs; the defaults are the paper's
 //! Table I. Parameters are validated when a controller is built.
 
+use std::fmt::Debug;
+
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+
 use super::reaching_law::ReachingDiscretisation;
-use super::step::LawParams;
 use crate::error::{check_len, rule, Result};
 
 /// Declares a controller's parameter struct: its fields, each
@@ -197,6 +201,25 @@ pub trait DeclaredRules {
     /// keys' order; the error names the key. None declared: `Ok`.
     fn check_rules(&self) -> Result<()> {
         Ok(())
+    }
+}
+
+/// A law's parameters ([`Law::Params`], [`Registered::Params`]): its
+/// `[name]` table (`#[serde(deny_unknown_fields, default)]`, the default
+/// being the reference tuning) and its rules.
+///
+/// [`Law::Params`]: super::step::Law::Params
+/// [`Registered::Params`]: super::Registered::Params
+/// [`Registered::validate`]: super::Registered::validate
+/// [`Shell::new`]: super::step::Shell::new
+pub trait LawParams:
+    DeclaredRules + Serialize + DeserializeOwned + Default + Clone + PartialEq + Debug + Send + Sync
+{
+    /// Checks every rule for an arm of `n` joints, naming the bad parameter
+    /// (what [`Registered::validate`] and [`Shell::new`] apply); by default
+    /// the rules declared on its keys ([`DeclaredRules::check_rules`]).
+    fn validate(&self, _n: usize) -> Result<()> {
+        self.check_rules()
     }
 }
 

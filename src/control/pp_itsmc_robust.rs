@@ -390,7 +390,7 @@ impl Law for RobustLaw {
     type Step = JointStep;
     type Work = RobustWork;
 
-    fn tell(params: &mut PpItsmcRobustParams, telling: &crate::design::Telling<'_>) -> Result<()> {
+    fn tell(params: &mut PpItsmcRobustParams, telling: &super::telling::Telling<'_>) -> Result<()> {
         params.tell(telling)
     }
 

@@ -5,7 +5,7 @@
 use super::params::{controller_params, DeclaredRules, PpItsmcParams};
 use super::reaching_law::ReachingDiscretisation;
 use super::step::LawParams;
-use crate::design::Telling;
+use super::telling::Telling;
 use crate::error::{rule, Error, Result};
 
 /// The parameter keys [`PpItsmcRobustParams::tell`] fills from `[design]`.

@@ -10,8 +10,8 @@ use serde::de::DeserializeOwned;
 use serde::Serialize;
 
 use super::declared::{Ablation, Tuning};
+use super::telling::Telling;
 use super::Controller;
-use crate::design::Telling;
 use crate::error::Result;
 use crate::model::SerialChain;
 

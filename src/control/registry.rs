@@ -30,8 +30,8 @@ use serde::Serialize;
 use super::declared::Declared;
 use super::external::External;
 use super::registered::Registered;
+use super::telling::Telling;
 use super::{Controller, StepInputs};
-use crate::design::Telling;
 use crate::error::{Error, Result};
 use crate::model::SerialChain;
 

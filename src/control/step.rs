@@ -27,14 +27,11 @@
 use std::fmt::Debug;
 use std::sync::Arc;
 
-use serde::de::DeserializeOwned;
-use serde::Serialize;
-
 use super::declared::{Ablation, Tuning};
-use super::params::DeclaredRules;
+pub use super::params::LawParams;
 use super::state::{self, JointState};
+use super::telling::Telling;
 use super::{elapsed, indexed_blocks, Controller, Registered, StepInputs};
-use crate::design::Telling;
 use crate::error::{check_finite, Error, Result};
 use crate::model::{SerialChain, Workspace};
 
@@ -58,20 +55,6 @@ impl<'a> std::ops::Deref for Inputs<'a> {
 
     fn deref(&self) -> &StepInputs<'a> {
         &self.step
-    }
-}
-
-/// A law's parameters ([`Law::Params`], [`Registered::Params`]): its
-/// `[name]` table (`#[serde(deny_unknown_fields, default)]`, the default
-/// being the reference tuning) and its rules.
-pub trait LawParams:
-    DeclaredRules + Serialize + DeserializeOwned + Default + Clone + PartialEq + Debug + Send + Sync
-{
-    /// Checks every rule for an arm of `n` joints, naming the bad parameter
-    /// (what [`Registered::validate`] and [`Shell::new`] apply); by default
-    /// the rules declared on its keys ([`DeclaredRules::check_rules`]).
-    fn validate(&self, _n: usize) -> Result<()> {
-        self.check_rules()
     }
 }
 
