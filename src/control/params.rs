@@ -210,14 +210,15 @@ pub trait DeclaredRules {
 ///
 /// [`Law::Params`]: super::step::Law::Params
 /// [`Registered::Params`]: super::Registered::Params
-/// [`Registered::validate`]: super::Registered::validate
-/// [`Shell::new`]: super::step::Shell::new
 pub trait LawParams:
     DeclaredRules + Serialize + DeserializeOwned + Default + Clone + PartialEq + Debug + Send + Sync
 {
     /// Checks every rule for an arm of `n` joints, naming the bad parameter
     /// (what [`Registered::validate`] and [`Shell::new`] apply); by default
     /// the rules declared on its keys ([`DeclaredRules::check_rules`]).
+    ///
+    /// [`Registered::validate`]: super::Registered::validate
+    /// [`Shell::new`]: super::step::Shell::new
     fn validate(&self, _n: usize) -> Result<()> {
         self.check_rules()
     }

@@ -11,7 +11,6 @@ use crate::error::Result;
 /// what it needs; `docs/experiment.md`).
 ///
 /// [`Law::tell`]: super::step::Law::tell
-/// [`LoopConfig::sensor_figures`]: crate::closed_loop::LoopConfig::sensor_figures
 #[derive(Debug, Clone, PartialEq)]
 pub struct Told {
     /// Number of joints.
@@ -20,6 +19,8 @@ pub struct Told {
     pub dt: f64,
     /// Noise figure of the measured q per joint, rad
     /// ([`LoopConfig::sensor_figures`]: noise and quantisation).
+    ///
+    /// [`LoopConfig::sensor_figures`]: crate::closed_loop::LoopConfig::sensor_figures
     pub sigma_q: Vec<f64>,
     /// Noise figure of the q' the controller sees per joint, rad/s (the
     /// estimator's figure).
