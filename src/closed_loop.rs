@@ -15,6 +15,7 @@ use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
+pub use crate::control::torque_limit::TorqueLimit;
 use crate::control::{AnyController, Controller};
 use crate::error::{check_finite, check_vector, rule, Error, Result};
 use crate::plant::PlantEffects;
@@ -574,42 +575,6 @@ impl ClosedLoop {
                 }
                 tau.copy_from_slice(&self.applied_tau);
             }
-        }
-    }
-}
-
-/// A torque bound: one for every joint, or one per joint (N m, > 0; `inf`
-/// allowed for an unlimited joint).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
-pub enum TorqueLimit {
-    All(f64),
-    PerJoint(Vec<f64>),
-}
-
-impl TorqueLimit {
-    fn validate(&self) -> Result<()> {
-        match self {
-            TorqueLimit::All(l) => rule::positive("torque_limit", *l),
-            TorqueLimit::PerJoint(v) => match v.iter().position(|l| l.is_nan() || *l <= 0.0) {
-                Some(i) => Err(Error::invalid(
-                    &format!("torque_limit[{i}]"),
-                    v[i],
-                    "must be > 0 (inf: no limit on that joint)",
-                )),
-                None => Ok(()),
-            },
-        }
-    }
-
-    /// `tau_i` clamped to `[-l_i, l_i]` (lengths checked by `ClosedLoop::new`).
-    fn clamp(&self, tau: &mut [f64]) {
-        match self {
-            TorqueLimit::All(l) => tau.iter_mut().for_each(|x| *x = x.clamp(-l, *l)),
-            TorqueLimit::PerJoint(v) => tau
-                .iter_mut()
-                .zip(v)
-                .for_each(|(x, l)| *x = x.clamp(-l, *l)),
         }
     }
 }

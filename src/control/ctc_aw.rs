@@ -48,7 +48,7 @@ use super::params::controller_params;
 use super::ctc::CtcParams;
 use super::step::{Buffers, Inputs, Law, LawParams, Shell};
 use super::telling::Telling;
-use crate::closed_loop::TorqueLimit;
+use super::torque_limit::TorqueLimit;
 use crate::error::{Error, Result};
 use crate::model::SerialChain;
 

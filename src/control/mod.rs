@@ -29,6 +29,7 @@ pub mod sliding_surface;
 pub mod state;
 pub mod surface_loop;
 pub mod telling;
+pub mod torque_limit;
 
 // Baselines (issue #10).
 pub mod asta_stp;
