@@ -6,6 +6,8 @@
 //! - the ideal closed loop applies the controller's own torque, bit for bit;
 //! - a state saved and restored into a fresh controller continues the run
 //!   bit for bit; `state_names` names every value of the state;
+//! - the envelope widening it states (`widening_into`): exactly the laws
+//!   whose state declares `widen`, as W = widen psi_inf;
 //! - refusals: a wrong state length, a non-finite value, a bad `has_prev`
 //!   and each declared field rule; a non-finite input or time that does not
 //!   advance (for a controller with memory); after a refusal the state is
@@ -179,6 +181,35 @@ fn contract(chain: SerialChain) {
         c.signals_into(&mut sa);
         restored.signals_into(&mut sb);
         assert_eq!(sa, sb, "{name}: signals of the restored run");
+        // The widening it states (`Controller::widening_into`, judged by the
+        // in-step metrics): exactly the laws whose state declares `widen`
+        // state one, W_i = widen_i psi_inf_i >= 0, the same after a restore;
+        // any other leaves `out` untouched.
+        let (mut wa, mut wb) = (vec![f64::NAN; n], vec![f64::NAN; n]);
+        let widens = c.widening_into(&mut wa);
+        assert_eq!(widens, restored.widening_into(&mut wb), "{name}: widening");
+        let at = names.iter().position(|(slot, _)| slot == "widen_1");
+        assert_eq!(widens, at.is_some(), "{name}: widening_into vs its state");
+        if let Some(k) = at {
+            let table = params_for(name, n).to_table();
+            let psi_inf = table["psi_inf"].as_array().unwrap();
+            let st = c.state();
+            for i in 0..n {
+                let w = st[k + i] * psi_inf[i].as_float().unwrap();
+                assert_eq!(wa[i].to_bits(), w.to_bits(), "{name}: W_{i}");
+                assert!(
+                    wa[i] >= 0.0 && wa[i].is_finite(),
+                    "{name}: W_{i} = {}",
+                    wa[i]
+                );
+            }
+            assert_eq!(wa, wb, "{name}: widening of the restored run");
+        } else {
+            assert!(
+                wa.iter().chain(&wb).all(|w| w.is_nan()),
+                "{name}: out written"
+            );
+        }
         // Refusals, each leaving the state as it was.
         let state = c.state();
         let mut refused = |bad: &[f64], what: &str| {
