@@ -180,6 +180,9 @@ def test_a_pre_registered_criterion_is_judged_as_it_came_out(tmp_path) -> None:
     with pytest.raises(SweepConfigError, match="kept_or_back") as info:
         parse_sweep_config(text.replace('why = ', 'counts = "back"\nwhy = '), "s.toml")
     assert "expect.counts" in str(info.value)
+    with pytest.raises(SweepConfigError, match="feasible") as info:
+        parse_sweep_config(text.replace('why = ', 'among = "some"\nwhy = '), "s.toml")
+    assert "expect.among" in str(info.value)
     strict = parse_sweep_config(text.replace("kept_fraction_min = 0.5", "kept_fraction_min = 1.0"), "s.toml")
     assert strict.sha256 != cfg.sha256  # the criterion is part of the sweep's identity
     for bad, words in (('controller = "itsmc"', "not a controller of this sweep"),
