@@ -143,6 +143,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
 
     add_compare_parser(sub)
 
+    from .sweep.tuning import add_tune_parser
+
+    add_tune_parser(sub)
+
     from . import cli_watch
 
     cli_watch.add_parsers(sub)  # render, view

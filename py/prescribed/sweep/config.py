@@ -236,6 +236,9 @@ class SweepConfig:
     #: ``[expect]``: the pre-registered criterion (controller name,
     #: kept_fraction_min, counts, among, why), or None.
     expect: Optional[dict] = None
+    #: ``[tuning]``: the training protocol and budget of ``python -m
+    #: prescribed tune`` (seconds, chattering_ss, budget_fraction, why), or None.
+    tuning: Optional[dict] = None
 
     @property
     def runs(self) -> tuple[str, ...]:
@@ -685,6 +688,7 @@ def parse_sweep_config(text: str, source: str = "<string>", base_dir: Optional[P
         design=design,
         experiment=exp,
         expect=expect,
+        tuning=None if f.tuning is None else f.tuning.model_dump(),
     )
 
 

@@ -300,15 +300,20 @@ class Setup:
             self._last = (s.index, exp, sample_config(self.cfg, s, exp))
         return self._last[1], self._last[2]
 
-    def controller(self, s: Sample, controller: str) -> Controller:
+    def controller(self, s: Sample, controller: str, gains: Optional[dict[str, Any]] = None) -> Controller:
         """``controller`` as the sample's experiment builds it
         (``ExperimentConfig.controller``: its table with the keys the sweep
         samples, told what the sweep's design says). With nothing sampled by
-        path and nothing told, the shard's. A design the schema refuses for
-        this sample is :class:`DesignRefused`."""
-        if not self.by_path and self.cfg.design is None:
+        path and nothing told, the shard's. ``gains`` (key -> value) replace
+        keys of its table (a tuning candidate's gains), read by the same
+        schema. A design the schema refuses for this sample is
+        :class:`DesignRefused`."""
+        if not self.by_path and self.cfg.design is None and not gains:
             return self.ctrl[controller]
-        _, config = self._sample(s)
+        exp, config = self._sample(s)
+        if gains:
+            exp = {**exp, controller: {**exp.get(controller, {}), **gains}}
+            config = sample_config(self.cfg, s, exp)
         try:
             ctrl: Controller = config.controller(controller, self.arm)
         except ValueError as exc:
@@ -325,15 +330,17 @@ class Setup:
             return self.pp
         return self._sample(s)[1].envelope(self.arm)
 
-    def loop(self, s: Sample, controller: str) -> ClosedLoop:
+    def loop(self, s: Sample, controller: str, gains: Optional[dict[str, Any]] = None) -> ClosedLoop:
         """The sample's closed loop of ``controller`` (a registered name, or
-        a Python controller's label: a fresh copy of its object)."""
+        a Python controller's label: a fresh copy of its object); ``gains``
+        as :meth:`controller`'s."""
         exp, config = self._sample(s)
         effects = plant_effects(self.cfg, s, exp)
         if self.tabulate_effects:
             effects = effects.tabulated(float(self.cfg.dt), self.steps)
         python = dict(self.cfg.python_controllers)
-        ctrl = copy.deepcopy(python[controller]) if controller in python else self.controller(s, controller)
+        ctrl = (copy.deepcopy(python[controller]) if controller in python
+                else self.controller(s, controller, gains))
         return ClosedLoop(ctrl, self.reference, effects, **loop_options(self.cfg, s, config))
 
 

@@ -561,6 +561,26 @@ class ExpectTable(_Table):
     why: str = ""
 
 
+class TuningTable(_Table):
+    """``[tuning]``: the budget and protocol of ``python -m prescribed tune``
+    on this sweep's samples as a training set (issue #19, point 5), written
+    before the run. Every candidate of every controller runs ``seconds`` of
+    the path on each sample's true plant and loop, told the sweep's design;
+    a candidate is within budget when, on at least ``budget_fraction`` of the
+    training runs, the run completed and every joint's TV(tau)/s after the
+    transient is at most ``chattering_ss``. The peak torque's budget is the
+    loop's own torque limit, which the plant enforces."""
+
+    #: Length of each candidate's training run, s.
+    seconds: Annotated[float, _Finite, Field(gt=0)]
+    #: The TV(tau)/s budget after the transient, N m/s, per joint.
+    chattering_ss: Annotated[float, _Finite, Field(gt=0)]
+    #: The fraction of training runs on which the budget must hold.
+    budget_fraction: Annotated[float, _Finite, Field(gt=0.0, le=1.0)] = 0.9
+    #: Where the budget comes from (the README quotes it).
+    why: str = ""
+
+
 class SweepFile(_Table):
     """The whole file."""
 
@@ -572,6 +592,7 @@ class SweepFile(_Table):
     #: frozen design for every sample; its keys are checked by the Rust schema).
     design: Optional[Union[Literal["loop"], dict[str, Any]]] = None
     expect: Optional[ExpectTable] = None
+    tuning: Optional[TuningTable] = None
 
 
 # --------------------------------------------------------------------------
@@ -611,10 +632,10 @@ def _document_path(doc: Any, loc: Sequence[str | int]) -> tuple[list[str | int],
 def _allowed(path: Sequence[str | int], node: Any) -> str:
     if not path and not isinstance(node, dict):
         return ("unknown top-level key (a sweep file has the tables [sweep], [params], [report], [design], "
-                "and `design = \"loop\"`)")
+                "[expect], [tuning], and `design = \"loop\"`)")
     if not path:
-        return ("unknown table (allowed: [sweep], [params], [report], [design]; the gains, path and plant "
-                "belong in the experiment file that sweep.experiment names)")
+        return ("unknown table (allowed: [sweep], [params], [report], [design], [expect], [tuning]; the gains, "
+                "path and plant belong in the experiment file that sweep.experiment names)")
     if list(path) == ["params"]:
         return (f"unknown parameter (allowed: {', '.join(PARAMETERS)}; or a controller's key by its "
                 "path, as a table: [params.pp_itsmc] mu = {...})")
