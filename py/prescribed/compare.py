@@ -51,17 +51,13 @@ from .mjcf import DEFAULT_MJCF, PlantParams
 from .paper import BUDGET_FROM, PAPER_PAIR
 from .plant import MujocoPlant
 from .report import RunOutcome
+from .tuning_rule import BANDWIDTH, ROBUSTNESS, candidates, scaled_params, scaling
 
 __all__ = [
     "BANDWIDTH", "ROBUSTNESS", "TUNE_SECONDS", "BUDGET_MARGIN", "scaling",
     "Row", "Candidate", "scaled_params", "candidates", "tune", "compare", "wilson",
 ]
 
-#: The bandwidth multipliers kappa of the grid.
-BANDWIDTH = (0.25, 0.5, 1.0, 2.0, 4.0, 8.0)
-#: The robustness multipliers rho of the grid (controllers with a switching or
-#: super-twisting term only).
-ROBUSTNESS = (0.01, 0.03, 0.1, 0.3, 1.0, 3.0)
 #: Length of a tuning episode, s.
 TUNE_SECONDS = 6.0
 #: A candidate is within budget when its peak |tau| and its TV(tau)/s after
@@ -70,42 +66,9 @@ BUDGET_MARGIN = 1.1
 # BUDGET_FROM (the controller whose Table I run sets the budget) and
 # PAPER_PAIR (the rows also reported with their Table I gains) are the
 # paper's, so defined in :mod:`prescribed.paper`, above this generic rule.
-
-def scaling(name: str) -> dict[str, tuple[str, float]]:
-    """How the rule scales controller ``name``'s gains: key -> (multiplier,
-    power), "k" = bandwidth kappa, "r" = robustness rho, as the controller
-    declares it (its ``TUNING``, read through
-    :func:`prescribed.controller_declared`). Empty: no rule, so it is run
-    with its reference gains and reported as not tuned. Envelope parameters
-    (psi0, psi_inf, mu, delta_l, delta_u), exponents, dead bands and
-    adaptation rates are part of a design's specification and are left as
-    they are."""
-    from ._core import controller_declared
-
-    try:
-        tuning = controller_declared(name)["tuning"]
-    except ValueError:  # not a registered controller (a Python one): no rule
-        return {}
-    return {key: ("k" if scale == "bandwidth" else "r", power) for key, scale, power in tuning}
-
-
-def scaled_params(name: str, base: dict[str, Any], kappa: float, rho: float) -> dict[str, Any]:
-    """``base`` with the gains of :func:`scaling` scaled by kappa and rho."""
-    out = dict(base)
-    for key, (which, power) in scaling(name).items():
-        m = kappa if which == "k" else rho
-        out[key] = float(base[key]) * m**power
-    return out
-
-
-def candidates(name: str) -> list[tuple[float, float]]:
-    """The (kappa, rho) grid of controller ``name`` (rho = 1 only, when it has
-    no robust gain; the reference gains only, when it has no scaling rule)."""
-    rule = scaling(name)
-    if not rule:
-        return [(1.0, 1.0)]
-    has_rho = any(which == "r" for which, _ in rule.values())
-    return [(k, r) for k in BANDWIDTH for r in (ROBUSTNESS if has_rho else (1.0,))]
+# The grid and the scaling (BANDWIDTH, ROBUSTNESS, scaling, scaled_params,
+# candidates) are :mod:`prescribed.tuning_rule`'s, shared with
+# :mod:`prescribed.sweep.tuning`.
 
 
 @dataclass
@@ -328,10 +291,9 @@ def evaluate(setup: Setup, rows: Sequence[Row]) -> list[Evaluated]:
 
 
 def _write_csv(path: Path, columns: Sequence[str], rows: Sequence[dict[str, Any]]) -> None:
-    """Mixed text/number columns, floats in round-trip form (the sweep summary's writer)."""
-    from .sweep.summary import render_summary
+    from .sweep.summary import write_table
 
-    io.atomic_write_text(path, render_summary(columns, rows))
+    write_table(path, columns, rows)
 
 
 def _g(x: float) -> str:

@@ -188,6 +188,12 @@ def render_summary(columns: Sequence[str], rows: Sequence[Mapping[str, Any]]) ->
     return buf.getvalue()
 
 
+def write_table(path: Any, columns: Sequence[str], rows: Sequence[Mapping[str, Any]]) -> Path:
+    """Any table of mixed text/number columns, atomically, floats in
+    round-trip form (the summary's writer: ``compare``'s and ``tune``'s tables)."""
+    return rio.atomic_write_text(path, render_summary(columns, rows))
+
+
 def write_summary(path: Any, cfg: SweepConfig, rows: Sequence[Mapping[str, Any]]) -> Path:
     """Write ``summary.csv`` atomically."""
     return rio.atomic_write_text(path, render_summary(summary_columns(cfg), rows))
