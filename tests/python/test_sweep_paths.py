@@ -96,3 +96,15 @@ def test_a_bad_key_by_path_names_the_file_line_and_key(params: str, key: str, wo
     assert msg.startswith("bad.toml, line ") and key in msg and words in msg, msg
     assert int(msg.split("line ")[1].split(":")[0]) >= line, msg
     assert isinstance(info.value, ValueError)
+
+
+def test_a_controller_s_fixed_gains_are_checked_together() -> None:
+    # CTC's gains scaled by kappa = 4 (kp x16, kd x4, ki x64) satisfy Routh's
+    # ki < kd kp together, not one at a time against the experiment's others.
+    ok = "[params.ctc]\nkp = 4800.0\nkd = 120.0\nki = 64000.0\n"
+    cfg = parse_sweep_config(_sweep(ok, controllers='["ctc"]'), "ctc.toml")
+    assert {p.name: p.value[0] for p in cfg.params if p.name.startswith("ctc.")} == \
+        {"ctc.kp": 4800.0, "ctc.kd": 120.0, "ctc.ki": 64000.0}
+    bad = "[params.ctc]\nkp = 4800.0\nkd = 120.0\nki = 600000.0\n"
+    with pytest.raises(SweepConfigError, match=r"params\.ctc\.ki: 600000: .*kd \* kp = 576000"):
+        parse_sweep_config(_sweep(bad, controllers='["ctc"]'), "ctc.toml")

@@ -50,6 +50,12 @@ outside mass_scale's domain (real in (0, inf))``). Unknown keys are refused.
     among = "all"                  # or "feasible": the runs the true plant can follow within its torque limit
     why = "..."                    # where the threshold comes from (the README quotes it)
 
+    [tuning]                       # optional: a training set for `python -m prescribed tune`
+    seconds = 6.0                  # each candidate's run, s
+    chattering_ss = 2000.0         # the TV(tau)/s budget after the transient, N m/s per joint
+    budget_fraction = 0.9          # of the training runs (completed and within it)
+    why = "..."                    # where the budget comes from, stated before the run
+
     [report]
     maps = [["mass_scale", "plant.disturbance_scale"]]   # robustness maps (x, y)
     map_bins = 8                   # bins per axis where an axis is not a grid

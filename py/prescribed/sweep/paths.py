@@ -29,6 +29,7 @@ from __future__ import annotations
 import copy
 import dataclasses
 import math
+import re
 import tomllib
 import zlib
 from typing import Any, Optional, Protocol, Sequence
@@ -206,8 +207,18 @@ def path_params(tables: dict[str, dict[str, Any]], exp: dict[str, Any], controll
                     from None
             except ValueError as exc:
                 raise where.error(["params", table, key], str(exc)) from None
+            out.append(spec)
+        # Each support value with the table's other fixed keys at their values
+        # (a fixed set of gains is checked together: e.g. CTC's Routh
+        # condition ki < kd kp), the rest at the experiment's.
+        mine = [sp for sp in out if sp.name.split(".", 1)[0] == table]
+        fixed = [sp for sp in mine if sp.dist == "fixed"]
+        for spec in mine:
+            key = spec.name.split(".", 1)[1]
+            others = [sp for sp in fixed if sp is not spec]
             for x in _support(spec):
-                probe = sample_experiment([spec], exp, design, {spec.name: [x]})
+                values = {sp.name: list(sp.value) for sp in others} | {spec.name: [x] * spec.width}
+                probe = sample_experiment([*others, spec], exp, design, values)
                 try:
                     cfg = ExperimentConfig.from_toml_str(tomli_w.dumps(probe), n)
                     if table in controllers:
@@ -217,8 +228,13 @@ def path_params(tables: dict[str, dict[str, Any]], exp: dict[str, Any], controll
                     unknown = f"[{table}] has no key"
                     if unknown in msg:  # not a key at all: what the table has
                         raise where.error(["params", table, key], msg[msg.index(unknown):]) from None
+                    # A fixed key of the table that the schema's message names is the culprit.
+                    named = re.search(r"parameter `(\w+)`", msg)
+                    culprit = next((sp for sp in others if named and sp.name == f"{table}.{named.group(1)}"), None)
+                    if culprit is not None:
+                        raise where.error(["params", table, culprit.name.split(".", 1)[1]],
+                                          f"{culprit.text_of(culprit.value[0])}: {msg}") from None
                     raise where.error(["params", table, key], f"{spec.text_of(x)}: {msg}") from None
-            out.append(spec)
     return out
 
 
