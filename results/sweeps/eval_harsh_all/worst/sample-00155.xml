@@ -1,0 +1,72 @@
+<!--
+  prescribed sweep 'held-out: every controller on the harsh family with torque limits, tuned on training plants' (eval_harsh_all.toml), sample 155 of 720, seed 1941
+  sampled parameters: mass_scale = 1.7940489387706464, com_shift_1_x = -0.008074038844801453, com_shift_1_y = -0.012917094638305598, com_shift_1_z = -0.016408205147436853, com_shift_2_x = -0.005212158122773448, com_shift_2_y = -0.01298469074393488, com_shift_2_z = 0.007730734310894659, com_shift_3_x = -0.004062386803453012, com_shift_3_y = -0.01385772160478391, com_shift_3_z = 0.008295353520778502, payload_mass = 3.747458169199278, damping = 0.0, armature = 0.0, frictionloss = 0.0, plant.friction_scale = 0.8952862090267114, plant.disturbance_scale = 2.7123331666930426, plant.frequency_scale = 0.6758617368383886, loop.noise_q = 0.0, loop.noise_qd = 1e-05, loop.delay_steps = 2.0, loop.torque_limit = 200.0, itsmc.kp = 160.0, itsmc.ki1 = 1.28, itsmc.ki2 = 0.64, itsmc.delta = 1.6, itsmc.gamma = 0.010000000000000002, pp_itsmc.kp = 10.0, pp_itsmc.ki1 = 0.005, pp_itsmc.ki2 = 0.0025, pp_itsmc.alpha20 = 5.0, pp_itsmc.alpha40 = 50.0, pp_itsmc.alpha10 = 17.32050807568877, pp_itsmc.alpha30 = 90.0, ctc.kp = 1200.0, ctc.kd = 60.0, ctc.ki = 8000.0, ctc_aw.kp = 4800.0, ctc_aw.kd = 120.0, ctc_aw.ki = 64000.0, itsmc_sta.kp = 5.0, itsmc_sta.ki1 = 0.00125, itsmc_sta.ki2 = 0.000625, itsmc_sta.alpha20 = 2.5, itsmc_sta.alpha40 = 12.5, itsmc_sta.alpha10 = 10.0, itsmc_sta.alpha30 = 30.0, bl_smc.lambda = 40.0, bl_smc.k = 16.0, ppc.k1 = 0.5, ppc.k2 = 50.0, funnel.k = 25.0, funnel.lambda = 10.0, asta_stp.lambda = 40.0, asta_stp.alpha0 = 17.32050807568877, asta_stp.alpha_m = 1.7320508075688772, asta_stp.eps = 2.598076211353316
+  friction model: paper
+  injected effects (qfrc_applied, not in this file):
+         friction = true
+       disturbance = true
+       friction_scale = 0.8952862090267114
+       disturbance_scale = 2.7123331666930426
+       frequency_scale = 0.6758617368383886
+       
+       [friction_model]
+       coulomb = [0.01, 0.01, 0.01]
+       viscous = [2.0, 2.0, 2.0]
+       
+       [disturbance_model]
+       amplitudes = [[6.0, 2.0, 4.0], [5.0, 2.0, 1.0], [7.0, 2.0, 3.0]]
+       frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
+       state_gain = [3.0, 2.0, 3.0]
+       state_exponent = 0.8
+  loop (not in this file): noise_q = 0.0, noise_qd = 1e-05, delay_steps = 2, torque_limit = 200.0, control_period = 1, seed = 3663934674860218, qd_estimator = 'measured', qd_filter_hz = 50.0, levant_lipschitz = 100.0, levant_lambda0 = 1.1, levant_lambda1 = 1.5
+  rebuild: python -m prescribed sweep CONFIG - -write-mjcf 155
+-->
+<mujoco model="arm3dof">
+  <compiler angle="radian" inertiafromgeom="false" autolimits="false" />
+  <option timestep="0.001">
+    <flag contact="disable" autoreset="disable" />
+  </option>
+  <size nuserdata="359" nkey="1" />
+  <default>
+    <joint limited="false" />
+    <geom contype="0" conaffinity="0" group="1" density="0" />
+    <general ctrllimited="false" />
+  </default>
+  <asset>
+    <material name="base_mat" rgba="0.25 0.25 0.28 1" />
+    <material name="link1_mat" rgba="0.8 0.45 0.15 1" />
+    <material name="link2_mat" rgba="0.2 0.45 0.8 1" />
+    <material name="link3_mat" rgba="0.25 0.7 0.35 1" />
+    <material name="joint_mat" rgba="0.15 0.15 0.15 1" />
+    <material name="ee_mat" rgba="0.9 0.1 0.1 1" />
+  </asset>
+  <worldbody>
+    <geom name="base_plate" size="0.14 0.01" pos="0 0 0.01" type="cylinder" material="base_mat" />
+    <body name="link1">
+      <inertial pos="-0.008074038844801453 -0.012917094638305598 0.20859179485256316" mass="35.88097877541293" diaginertia="0.6629010828757539 0.6629010828757539 0.11481913208132137" />
+      <joint name="joint1" />
+      <geom name="link1_geom" size="0.08 0.225" pos="0 0 0.225" quat="0 1 0 0" type="cylinder" material="link1_mat" />
+      <body name="link2" pos="0 0 0.45">
+        <inertial pos="0.29478784187722656 -0.01298469074393488 0.007730734310894659" mass="26.910734081559696" diaginertia="0.03363841760194962 0.8241412312477656 0.8241412312477656" />
+        <joint name="joint2" axis="0 -1 0" />
+        <geom name="joint2_geom" size="0.07 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
+        <geom name="link2_geom" size="0.05 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link2_mat" />
+        <body name="link3" pos="0.6 0 0">
+          <inertial pos="0.3484765209185924 -0.011463247351373003 0.006862000261496066" mass="21.68794755690574" fullinertia="0.015161007572926292 0.8322054068465827 0.8325873918999639 -0.013061924154260234 0.007818982197172952 0.000356352127799432" />
+          <joint name="joint3" axis="0 -1 0" />
+          <geom name="joint3_geom" size="0.06 0.06" quat="0.707107 0.707107 0 0" type="cylinder" material="joint_mat" />
+          <geom name="link3_geom" size="0.04 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" material="link3_mat" />
+          <site name="end_effector" size="0.025" pos="0.6 0 0" material="ee_mat" />
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <actuator>
+    <general name="motor1" joint="joint1" />
+    <general name="motor2" joint="joint2" />
+    <general name="motor3" joint="joint3" />
+  </actuator>
+  <keyframe>
+    <key name="home" qpos="0.23 0.6 -1.2" />
+  </keyframe>
+</mujoco>
