@@ -183,8 +183,9 @@ def training_runs(cfg: SweepConfig, names: Sequence[str], seconds: float, block:
     grids = {name: _grid(setup, s0, name) for name in names}
     keys = [(name, k, r, g) for name in names for k, r, g in grids[name]]
     n = cfg.n
-    per = {i: {"status": [], "rmse_ss": [], "chattering_ss": [], "peak_torque": [], "envelope_margin": []}
-           for i in range(len(keys))}
+    per: dict[int, dict[str, list[Any]]] = {
+        i: {"status": [], "rmse_ss": [], "chattering_ss": [], "peak_torque": [], "envelope_margin": []}
+        for i in range(len(keys))}
     from tqdm import tqdm
 
     bar = tqdm(total=cfg.samples * len(keys), unit="run", desc=f"tune on {cfg.name}", disable=not progress)
