@@ -308,6 +308,10 @@ class PpItsmc(Controller):
         (predicted if the controller predicts it): stable_phi (intervals),
         phi_range, holds, spectral_radius_phi0, continuous_gain_limit_phi0,
         plant_gain, delay, predicted, message."""
+    def surface_loop_matrix(self, dt: float, plant_gain: float, delay: int, phi: float) -> _F64Array:
+        """The matrix of one control period of that loop at adaptive gain
+        phi, (m, m) with m = 3 delay + 4: state [p_k .. p_{k-d}, v_k ..
+        v_{k-d}, zeta_k, a_{k-1} .. a_{k-d}, abar_k]."""
     def noise_check(self, sigma_q: float, sigma_qd: float, z: float = 1.0) -> dict[str, Any]:
         """sigma_s per joint for these sensor figures, delta_s, the noise on q
         or q' alone at which z sigma_s reaches it, reached, message."""
@@ -392,6 +396,10 @@ class PpItsmcRobust(Controller):
         (predicted if the controller predicts it): stable_phi (intervals),
         phi_range, holds, spectral_radius_phi0, continuous_gain_limit_phi0,
         plant_gain, delay, predicted, message."""
+    def surface_loop_matrix(self, dt: float, plant_gain: float, delay: int, phi: float) -> _F64Array:
+        """The matrix of one control period of that loop at adaptive gain
+        phi, (m, m) with m = 3 delay + 4: state [p_k .. p_{k-d}, v_k ..
+        v_{k-d}, zeta_k, a_{k-1} .. a_{k-d}, abar_k]."""
     def noise_check(self, sigma_q: float, sigma_qd: float, z: float = 1.0) -> dict[str, Any]:
         """sigma_s per joint for these sensor figures, delta_s, the noise on q
         or q' alone at which z sigma_s reaches it, reached, message."""

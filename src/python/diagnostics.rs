@@ -4,10 +4,11 @@
 //! feasibility of the envelope under a torque limit
 //! ([`crate::control::sampled_data`], [`crate::control::feasibility`]).
 
+use numpy::PyArray2;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use super::arrays::{read_vec, vec_to_py};
+use super::arrays::{read_vec, rows_to_py, vec_to_py};
 use super::controller::{PyController, PyPpItsmc, PyPpItsmcRobust};
 use super::errors::input_error;
 use super::errors::{BuildErr, IntoPy};
@@ -110,17 +111,16 @@ fn sampled_data<'py>(
     Ok(d)
 }
 
-/// The surface loop with a plant of gain `plant_gain` (fix 6,
-/// [`crate::control::surface_loop`]): the stable phi intervals between phi0
-/// and the largest phi the controller reaches (its cap, or the fast loop's
-/// limit for this delay).
-fn surface_loop<'py>(
-    py: Python<'py>,
+/// The linear sampled surface loop of `c` ([`SurfaceLoop`]) for period
+/// `dt`, plant gain `plant_gain` and `delay` periods, predicted if `c`
+/// predicts it (whole or not at all).
+fn loop_of(
+    py: Python<'_>,
     c: &Envelope<'_>,
     dt: f64,
     plant_gain: f64,
     delay: usize,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<SurfaceLoop> {
     rule::positive("dt", dt).param_err(py)?;
     rule::positive("plant_gain", plant_gain).param_err(py)?;
     rule::finite("plant_gain", plant_gain).param_err(py)?;
@@ -138,7 +138,7 @@ fn surface_loop<'py>(
              models a delay predicted whole or not at all"
         )));
     }
-    let lp = SurfaceLoop {
+    Ok(SurfaceLoop {
         kp: p.kp,
         alpha20: p.alpha20,
         alpha40: p.alpha40,
@@ -147,15 +147,57 @@ fn surface_loop<'py>(
         delay,
         predicted: predicted > 0,
         bandwidth,
-    };
+    })
+}
+
+/// The matrix of one control period of [`loop_of`]'s loop at adaptive gain
+/// `phi` ([`SurfaceLoop::matrix`]), row-major.
+fn surface_loop_matrix<'py>(
+    py: Python<'py>,
+    c: &Envelope<'_>,
+    dt: f64,
+    plant_gain: f64,
+    delay: usize,
+    phi: f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let lp = loop_of(py, c, dt, plant_gain, delay)?;
+    rule::positive("phi", phi).param_err(py)?;
+    rule::finite("phi", phi).param_err(py)?;
+    let m = lp.matrix(phi);
+    let n = m.nrows();
+    // nalgebra stores columns: the transpose's storage is the rows.
+    rows_to_py(py, m.transpose().as_slice().to_vec(), n, n)
+}
+
+/// The surface loop with a plant of gain `plant_gain` (fix 6,
+/// [`crate::control::surface_loop`]): the stable phi intervals between phi0
+/// and the largest phi the controller reaches (its cap, or the fast loop's
+/// limit for this delay).
+fn surface_loop<'py>(
+    py: Python<'py>,
+    c: &Envelope<'_>,
+    dt: f64,
+    plant_gain: f64,
+    delay: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    let lp = loop_of(py, c, dt, plant_gain, delay)?;
+    let predicted = lp.predicted;
+    let p = c.paper_params();
     let lo = p.phi0.iter().copied().fold(f64::INFINITY, f64::min);
+    rule::positive("plant_gain", plant_gain).param_err(py)?;
+    rule::finite("plant_gain", plant_gain).param_err(py)?;
+    if delay > 1000 {
+        return Err(input_error(format!(
+            "delay must be <= 1000 control periods, got {delay}"
+        )));
+    }
     let hi = match c.cap {
         Some((frac, x)) => frac * x / dt,
         None => sd::critical_x(p.alpha20, p.alpha40, delay) / dt,
     };
     let hi = hi.max(lo * (1.0 + 1e-9));
     let bands = lp.stable_phi(lo, hi, 200);
-    let how = if predicted > 0 { " (predicted)" } else { "" };
+    let how = if predicted { " (predicted)" } else { "" };
     let d = PyDict::new(py);
     d.set_item("stable_phi", bands.clone())?;
     d.set_item("phi_range", (lo, hi))?;
@@ -167,7 +209,7 @@ fn surface_loop<'py>(
     )?;
     d.set_item("plant_gain", plant_gain)?;
     d.set_item("delay", delay)?;
-    d.set_item("predicted", predicted > 0)?;
+    d.set_item("predicted", predicted)?;
     let message = if bands.is_empty() {
         format!(
             "no phi in [{lo:.4}, {hi:.4}] keeps the sampled surface loop stable for a plant gain \
@@ -302,6 +344,29 @@ macro_rules! diagnostics_methods {
                 delay: usize,
             ) -> PyResult<Bound<'py, PyDict>> {
                 surface_loop(py, &Envelope::of(slf.as_super())?, dt, plant_gain, delay)
+            }
+
+            /// The matrix of one control period of that loop at adaptive
+            /// gain `phi`, (m, m) with m = 3 delay + 4: state `[p_k ..
+            /// p_{k-d}, v_k .. v_{k-d}, zeta_k, a_{k-1} .. a_{k-d}, abar_k]`
+            /// (`docs/pp_itsmc_robust.md`, "A heavier plant with a delay").
+            #[pyo3(signature = (dt, plant_gain, delay, phi))]
+            fn surface_loop_matrix<'py>(
+                slf: PyRef<'py, Self>,
+                py: Python<'py>,
+                dt: f64,
+                plant_gain: f64,
+                delay: usize,
+                phi: f64,
+            ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+                surface_loop_matrix(
+                    py,
+                    &Envelope::of(slf.as_super())?,
+                    dt,
+                    plant_gain,
+                    delay,
+                    phi,
+                )
             }
 
             /// The noise the sliding variable sees for sensor figures
