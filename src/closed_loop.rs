@@ -8,8 +8,20 @@
 //! Real sensing and actuation ([`crate::sensing`]): encoder quantisation of
 //! q, q' estimated from the measured q (backward difference with a low-pass
 //! filter, or Levant's differentiator) at the control period, and a torque
-//! rate limit (actuator slew per simulation step). Each is off by default,
-//! and off it changes no number.
+//! rate limit (actuator slew per simulation step). Two effects no
+//! controller's design states: a first-order actuator lag
+//! ([`crate::sensing::lag`]) and low-pass (coloured) measurement noise
+//! ([`crate::sensing::coloured`]); both need the simulation step
+//! ([`ClosedLoop::with_step`]). Each is off by default, and off it changes
+//! no number.
+//!
+//! The order within one simulation step k: the true (q, q') + noise (white,
+//! or the AR(1) process) -> encoder -> delay line -> controller (at the
+//! control period) -> torque limit -> zero-order hold (the command
+//! tau_c[k]) -> actuator lag -> torque rate limit -> the plant. The
+//! controller's own signals and diagnostics (its saturation bookkeeping,
+//! the widened envelope W) see only its command; the torque the loop
+//! returns, logs and scores (peak torque, TV(tau)) is the lagged one.
 
 use std::sync::Arc;
 
@@ -20,7 +32,8 @@ use crate::control::{AnyController, Controller};
 use crate::error::{check_finite, check_vector, rule, Error, Result};
 use crate::plant::PlantEffects;
 use crate::sensing::{
-    figures, Encoder, EncoderCounts, QdEstimator, SensorFigures, VelocityEstimator,
+    figures, ActuatorLag, ColouredNoise, Encoder, EncoderCounts, QdEstimator, SensorFigures,
+    VelocityEstimator,
 };
 use crate::trajectory::JointTrajectory;
 
@@ -61,6 +74,17 @@ pub struct LoopConfig {
     /// The applied torque changes by at most this per second (N m / s),
     /// from 0 at t = 0, every simulation step; `None`: no limit.
     pub torque_rate_limit: Option<f64>,
+    /// Time constant T (s) of a first-order lag between the held, limited
+    /// command and the torque reaching the joint,
+    /// `d tau_a/dt = (tau_c - tau_a)/T`, from 0 at t = 0 (0: none). No
+    /// controller's design states it ([`crate::sensing::lag`]).
+    pub actuator_lag: f64,
+    /// Cut-off (Hz) of the first-order low-pass that colours the
+    /// measurement noise on q and q' (a Gauss-Markov process per channel
+    /// whose standard deviations stay `noise_q`, `noise_qd`); `inf`: white.
+    /// At most the Nyquist frequency of the simulation step
+    /// ([`crate::sensing::coloured`]).
+    pub noise_cutoff_hz: f64,
 }
 
 impl Default for LoopConfig {
@@ -79,6 +103,8 @@ impl Default for LoopConfig {
             levant_lambda0: 1.1,
             levant_lambda1: 1.5,
             torque_rate_limit: None,
+            actuator_lag: 0.0,
+            noise_cutoff_hz: f64::INFINITY,
         }
     }
 }
@@ -94,6 +120,8 @@ impl LoopConfig {
         if let Some(l) = self.torque_rate_limit {
             rule::positive("torque_rate_limit", l)?;
         }
+        rule::non_negative("actuator_lag", self.actuator_lag)?;
+        crate::sensing::coloured::validate_cutoff("noise_cutoff_hz", self.noise_cutoff_hz)?;
         if self.control_period == 0 {
             return Err(Error::invalid("control_period", 0, "must be >= 1"));
         }
@@ -118,6 +146,38 @@ impl LoopConfig {
             self.levant_lambda0,
             self.levant_lambda1,
         )
+    }
+
+    /// Whether the loop has a step-dependent effect (the actuator lag or
+    /// coloured noise), which needs the simulation step.
+    pub fn needs_step(&self) -> bool {
+        self.actuator_lag > 0.0 || self.noise_cutoff_hz.is_finite()
+    }
+
+    /// Checks the options that depend on the simulation step `dt` (s): the
+    /// noise cut-off against the Nyquist frequency `1/(2 dt)`.
+    pub fn validate_for_step(&self, dt: f64) -> Result<()> {
+        self.validate()?;
+        self.sensing_for_step(dt).map(|_| ())
+    }
+
+    /// The lag and the noise recursion at step `dt`, each if on.
+    fn sensing_for_step(&self, dt: f64) -> Result<(Option<ActuatorLag>, Option<ColouredNoise>)> {
+        let lag = if self.actuator_lag > 0.0 {
+            Some(ActuatorLag::new("actuator_lag", self.actuator_lag, dt)?)
+        } else {
+            None
+        };
+        let noise = if self.noise_cutoff_hz.is_finite() {
+            Some(ColouredNoise::new(
+                "noise_cutoff_hz",
+                self.noise_cutoff_hz,
+                dt,
+            )?)
+        } else {
+            None
+        };
+        Ok((lag, noise))
     }
 
     /// The encoder of these options for `n` joints, if any.
@@ -195,6 +255,18 @@ pub struct ClosedLoop {
     /// The actuator's torque (only with a torque rate limit).
     applied_tau: Vec<f64>,
     encoder: Option<Encoder>,
+    /// The simulation step the loop was built for, if given.
+    dt: Option<f64>,
+    /// The actuator lag, if on, and the lagged torque (n, only then).
+    lag: Option<ActuatorLag>,
+    lagged_tau: Vec<f64>,
+    /// The coloured noise's recursion, if on and some noise is on; its
+    /// innovation scales sigma sqrt(1 - a^2) on q and q'; and its state,
+    /// the latest noise on (q, q') per joint (2n, only then).
+    coloured: Option<ColouredNoise>,
+    coloured_scale: [f64; 2],
+    noise: Vec<f64>,
+    noise_new: Vec<f64>,
     // Scratch.
     q_ref: Vec<f64>,
     qd_ref: Vec<f64>,
@@ -229,14 +301,50 @@ impl ClosedLoop {
     }
 
     /// A loop with sensing/actuation effects; checks that the parts agree on
-    /// the number of joints.
+    /// the number of joints. An actuator lag or coloured noise needs the
+    /// simulation step: [`Self::with_step`].
     pub fn with_config(
         controller: AnyController,
         reference: Arc<dyn JointTrajectory>,
         effects: PlantEffects,
         config: LoopConfig,
     ) -> Result<Self> {
+        Self::with_step(controller, reference, effects, config, None)
+    }
+
+    /// [`Self::with_config`] for a simulation stepped by `dt` (s) at every
+    /// call of [`Self::step`]: the actuator lag and the coloured noise are
+    /// discretised exactly for that step (`None`: refused when either is on).
+    pub fn with_step(
+        controller: AnyController,
+        reference: Arc<dyn JointTrajectory>,
+        effects: PlantEffects,
+        config: LoopConfig,
+        dt: Option<f64>,
+    ) -> Result<Self> {
         config.validate()?;
+        let (lag, coloured) = match dt {
+            Some(dt) => config.sensing_for_step(dt)?,
+            None if config.needs_step() => {
+                let key = if config.actuator_lag > 0.0 {
+                    "actuator_lag"
+                } else {
+                    "noise_cutoff_hz"
+                };
+                return Err(Error::invalid(
+                    key,
+                    if key == "actuator_lag" {
+                        config.actuator_lag
+                    } else {
+                        config.noise_cutoff_hz
+                    },
+                    "needs the simulation step: build the loop with its dt (ClosedLoop(..., dt=...))",
+                ));
+            }
+            None => (None, None),
+        };
+        let noisy = config.noise_q > 0.0 || config.noise_qd > 0.0;
+        let coloured = coloured.filter(|_| noisy);
         let n = controller.dof();
         let limits = match &config.torque_limit {
             Some(TorqueLimit::PerJoint(v)) => v.len(),
@@ -262,12 +370,28 @@ impl ClosedLoop {
         } else {
             0
         };
+        let n_lag = if lag.is_some() { n } else { 0 };
+        let n_noise = if coloured.is_some() { 2 * n } else { 0 };
+        let coloured_scale = match &coloured {
+            Some(c) => [
+                config.noise_q * c.innovation(),
+                config.noise_qd * c.innovation(),
+            ],
+            None => [0.0; 2],
+        };
         Ok(ClosedLoop {
             controller,
             reference,
             effects,
             estimator,
             encoder,
+            dt,
+            lag,
+            lagged_tau: vec![0.0; n_lag],
+            coloured,
+            coloured_scale,
+            noise: vec![0.0; n_noise],
+            noise_new: vec![0.0; n_noise],
             applied_tau: vec![0.0; rate_len],
             qd_est: vec![0.0; n],
             history: vec![0.0; config.delay_steps * 2 * n],
@@ -321,13 +445,22 @@ impl ClosedLoop {
         self.held_tau.iter_mut().for_each(|x| *x = 0.0);
         self.estimator.reset();
         self.applied_tau.fill(0.0);
+        self.lagged_tau.fill(0.0);
+        self.noise.fill(0.0);
+    }
+
+    /// The simulation step the loop was built for ([`Self::with_step`]).
+    pub fn step_size(&self) -> Option<f64> {
+        self.dt
     }
 
     /// Length of the flat loop state: the controller's, then
     /// `[step_index, t_last, history (delay_steps * 2n), held_tau (n)]`, then
     /// the velocity estimator's (none for `measured`, see
-    /// [`VelocityEstimator::state_len`]) and the actuator's torque (n, only
-    /// with a torque rate limit).
+    /// [`VelocityEstimator::state_len`]), the actuator's torque (n, only
+    /// with a torque rate limit), the lagged torque (n, only with an
+    /// actuator lag) and the coloured noise's latest value on (q, q') per
+    /// joint (2n, only with coloured noise).
     pub fn state_len(&self) -> usize {
         self.base_state_len() + self.sensing_state_len()
     }
@@ -339,21 +472,30 @@ impl ClosedLoop {
     /// An upper bound of [`Self::state_len`] for a loop around a controller
     /// whose state has `controller_state` values, for `n` joints and a delay
     /// of `delay_steps`, whatever its sensing options (the estimator's
-    /// `2 + 2n` and the actuator's `n` included): the in-step userdata is
-    /// sized by it before any loop exists.
+    /// `2 + 2n`, the rate limit's `n`, the lag's `n` and the coloured
+    /// noise's `2n` included): the in-step userdata is sized by it before
+    /// any loop exists.
     pub fn state_len_for(controller_state: usize, n: usize, delay_steps: usize) -> usize {
-        controller_state + 2 + delay_steps * 2 * n + n + (2 + 3 * n)
+        controller_state + 2 + delay_steps * 2 * n + n + (2 + 3 * n) + 3 * n
     }
 
     fn sensing_state_len(&self) -> usize {
-        self.estimator.state_len() + self.applied_tau.len()
+        self.estimator.state_len()
+            + self.applied_tau.len()
+            + self.lagged_tau.len()
+            + self.noise.len()
     }
 
-    /// Writes the estimator's and actuator's state after the base state.
+    /// Writes the estimator's and actuators' state and the noise's after
+    /// the base state.
     fn sensing_state_into(&self, out: &mut [f64]) {
         let e = self.estimator.state_len();
         self.estimator.state_into(&mut out[..e]);
-        out[e..e + self.applied_tau.len()].copy_from_slice(&self.applied_tau);
+        let r = e + self.applied_tau.len();
+        out[e..r].copy_from_slice(&self.applied_tau);
+        let l = r + self.lagged_tau.len();
+        out[r..l].copy_from_slice(&self.lagged_tau);
+        out[l..l + self.noise.len()].copy_from_slice(&self.noise);
     }
 
     /// Writes the loop state (see [`Self::state_len`]).
@@ -404,7 +546,11 @@ impl ClosedLoop {
         self.history.copy_from_slice(&state[c + 2..c + 2 + h]);
         self.held_tau.copy_from_slice(&state[c + 2 + h..b]);
         self.estimator = estimator;
-        self.applied_tau.copy_from_slice(&state[b + e..]);
+        let r = b + e + self.applied_tau.len();
+        let l = r + self.lagged_tau.len();
+        self.applied_tau.copy_from_slice(&state[b + e..r]);
+        self.lagged_tau.copy_from_slice(&state[r..l]);
+        self.noise.copy_from_slice(&state[l..]);
         Ok(())
     }
 
@@ -465,7 +611,26 @@ impl ClosedLoop {
         check_finite("applied (plant effects)", &self.applied_new)?;
         let k = self.step_index;
         let cfg = &self.config;
-        if cfg.noise_q > 0.0 || cfg.noise_qd > 0.0 {
+        if let Some(g) = &self.coloured {
+            // The AR(1) process of `sensing::coloured` on the same Gaussian
+            // streams as the white noise, started from its stationary draw
+            // sigma w[0]; committed with the rest of the state below.
+            for i in 0..n {
+                for (c, sigma) in [(0, cfg.noise_q), (1, cfg.noise_qd)] {
+                    let j = 2 * i + c;
+                    let w = gaussian(cfg.seed, k, j as u64);
+                    self.noise_new[j] = if sigma == 0.0 {
+                        0.0
+                    } else if k == 0 {
+                        sigma * w
+                    } else {
+                        g.next(self.noise[j], self.coloured_scale[c], w)
+                    };
+                }
+                self.q_meas[i] = q[i] + self.noise_new[2 * i];
+                self.qd_meas[i] = qd[i] + self.noise_new[2 * i + 1];
+            }
+        } else if cfg.noise_q > 0.0 || cfg.noise_qd > 0.0 {
             for i in 0..n {
                 let (a, b) = (2 * i as u64, 2 * i as u64 + 1);
                 self.q_meas[i] = q[i]
@@ -551,6 +716,7 @@ impl ClosedLoop {
             self.history[slot..slot + n].copy_from_slice(&self.q_meas);
             self.history[slot + n..slot + 2 * n].copy_from_slice(&self.qd_meas);
         }
+        self.noise.copy_from_slice(&self.noise_new);
         self.actuate(t, tau);
         applied.copy_from_slice(&self.applied_new);
         self.step_index = k + 1;
@@ -558,19 +724,31 @@ impl ClosedLoop {
         Ok(())
     }
 
-    /// The torque reaching the plant: the held command, or with a torque
-    /// rate limit R the actuator's torque moved toward it by at most
-    /// `R (t - t_last)` (from 0 at the first step).
+    /// The torque reaching the plant: the held command; with an actuator
+    /// lag, the lagged torque at the end of this step,
+    /// `tau_a[k+1] = tau_c[k] + e^{-dt/T} (tau_a[k] - tau_c[k])` (from
+    /// `tau_a[0] = 0`; [`crate::sensing::lag`]), which MuJoCo holds over the
+    /// step; then, with a torque rate limit R, the actuator's torque moved
+    /// toward that by at most `R (t - t_last)` (from 0 at the first step).
     fn actuate(&mut self, t: f64, tau: &mut [f64]) {
+        let command: &[f64] = match &self.lag {
+            None => &self.held_tau,
+            Some(lag) => {
+                for (a, &c) in self.lagged_tau.iter_mut().zip(&self.held_tau) {
+                    *a = lag.step(*a, c);
+                }
+                &self.lagged_tau
+            }
+        };
         match self.config.torque_rate_limit {
-            None => tau.copy_from_slice(&self.held_tau),
+            None => tau.copy_from_slice(command),
             Some(rate) => {
                 let room = if self.step_index > 0 {
                     rate * (t - self.t_last)
                 } else {
                     0.0
                 };
-                for (a, &c) in self.applied_tau.iter_mut().zip(&self.held_tau) {
+                for (a, &c) in self.applied_tau.iter_mut().zip(command) {
                     *a += (c - *a).clamp(-room, room);
                 }
                 tau.copy_from_slice(&self.applied_tau);

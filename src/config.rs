@@ -332,6 +332,15 @@ impl ExperimentConfig {
                 "must not exceed run.duration",
             )));
         }
+        // The loop's step-dependent keys (the noise cut-off against the
+        // Nyquist frequency of run.dt).
+        self.true_loop
+            .config
+            .validate_for_step(self.run.dt)
+            .map_err(|e| {
+                let name = e.param_name().unwrap_or_default().to_string();
+                (qualify("loop", &name), e)
+            })?;
         check_vector("run.q0_offset", &self.run.q0_offset, n).map_err(run)?;
         check_vector("run.qd0", &self.run.qd0, n).map_err(run)?;
         rule::positive("model.mass_scale", self.model.mass_scale).map_err(at("model"))?;

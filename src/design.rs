@@ -65,6 +65,12 @@ impl Default for DesignSpec {
     }
 }
 
+/// The `[loop]` keys a `[design]` cannot state: effects no controller is
+/// designed for (the actuator lag, the noise's colour; issue #19's stress
+/// cells). A `[design]` may give them only at their defaults (off), and
+/// leaves them out when written.
+pub const UNTOLD_KEYS: &[&str] = &["actuator_lag", "noise_cutoff_hz"];
+
 /// The keys of a `[loop]` table (those of [`LoopConfig`]).
 pub fn loop_keys() -> Vec<String> {
     // Every key, including the optional ones the default leaves out.
@@ -235,6 +241,30 @@ impl DesignSpec {
                         ),
                     ));
                 }
+                for key in UNTOLD_KEYS {
+                    if let Some(v) = t.get(*key) {
+                        let default = toml::Table::try_from(LoopConfig::default())
+                            .expect("serialises")
+                            .remove(*key);
+                        let same = match (
+                            v.as_float().or(v.as_integer().map(|i| i as f64)),
+                            default.as_ref().and_then(|d| d.as_float()),
+                        ) {
+                            (Some(a), Some(b)) => a == b,
+                            _ => false,
+                        };
+                        if !same {
+                            return Err((
+                                format!("design.{key}"),
+                                Error::invalid(
+                                    &format!("design.{key}"),
+                                    v,
+                                    "no controller is designed for it: it is a key of the true loop ([loop]) only, an effect the design does not know",
+                                ),
+                            ));
+                        }
+                    }
+                }
                 let told = LoopSpec::from_table(t, "design")?;
                 Ok(DesignSpec::Stated(Design {
                     told,
@@ -270,6 +300,9 @@ impl DesignSpec {
             DesignSpec::Stated(d) => {
                 let mut t = d.told.to_table();
                 t.remove("seed");
+                for key in UNTOLD_KEYS {
+                    t.remove(*key);
+                }
                 if let Some(b) = d.plant_gain_min {
                     t.insert("plant_gain_min".into(), b.into());
                 }
