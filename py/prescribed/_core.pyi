@@ -634,6 +634,7 @@ class ClosedLoop:
         reference: IkTrajectory | Reference,
         effects: PlantEffects,
         *,
+        dt: float | None = ...,
         noise_q: float = ...,
         noise_qd: float = ...,
         delay_steps: int = ...,
@@ -647,10 +648,15 @@ class ClosedLoop:
         levant_lambda0: float = ...,
         levant_lambda1: float = ...,
         torque_rate_limit: float | None = ...,
+        actuator_lag: float = ...,
+        noise_cutoff_hz: float = ...,
     ) -> ClosedLoop:
         """The controller is copied in with its current state. Keywords: the
         loop's sensing/actuation (noise std on q and q', delay in steps,
-        torque limit, control period in steps with zero-order hold, noise seed)."""
+        torque limit, control period in steps with zero-order hold, noise seed,
+        the actuator lag's time constant in s, the noise's low-pass cut-off in
+        Hz). `dt`: the simulation step, which the actuator lag and coloured
+        noise need (refused without it)."""
     def step(self, t: float, q: _Vector, qd: _Vector, tau_out: _F64Array, applied_out: _F64Array) -> None:
         """One step at `t`: torque into `tau_out`, -(f_r + tau_d) into `applied_out`."""
     def bind(self, data: Any) -> None:
@@ -677,7 +683,8 @@ class ClosedLoop:
         """The latest signals as a flat array, in `signal_names` order."""
     def state(self) -> _F64Array:
         """The loop's flat state: the controller's, then step index, last time,
-        delay history and held torque."""
+        delay history and held torque, then the sensing state (estimator, rate
+        limit, actuator lag, coloured noise: each only when on)."""
     def set_state(self, state: _Vector) -> None:
         """Restores a state returned by `state()`."""
     def reset(self) -> None:
@@ -685,6 +692,9 @@ class ClosedLoop:
     @property
     def delay_steps(self) -> int:
         """Measurement delay in steps."""
+    @property
+    def dt(self) -> float | None:
+        """The simulation step the loop was built for (`dt=`), or None."""
     def sensor_figures(self, dt: float) -> dict[str, _F64Array]:
         """sigma_q, sigma_qd per joint of what the controller sees, for simulation step dt."""
     def config_toml(self) -> str:

@@ -402,7 +402,7 @@ def run_sweep_rows(sweep: str | Path, rows: Sequence[Row], setup: Setup, samples
             if ss.tabulate_effects:
                 eff = eff.tabulated(float(cfg.dt), ss.steps)
             for row in rows:
-                loop = ClosedLoop(row.build(ss.arm), ss.reference, eff, **loop_options(cfg, s))
+                loop = ClosedLoop(row.build(ss.arm), ss.reference, eff, dt=float(cfg.dt), **loop_options(cfg, s))
                 if row.obj is not None:
                     python.append((i, row.label, m, loop))
                     continue

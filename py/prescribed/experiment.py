@@ -258,7 +258,7 @@ class Experiment:
 
     def closed_loop(self, controller: Any, reference: Any, effects: PlantEffects) -> ClosedLoop:
         """``controller`` in the true loop of ``[loop]``."""
-        return ClosedLoop(controller, reference, effects, **self.loop_options())
+        return ClosedLoop(controller, reference, effects, dt=self.dt, **self.loop_options())
 
     def source(self) -> str:
         """How result files name the plant's MJCF, the same on every machine."""

@@ -151,12 +151,13 @@ pub(crate) fn any_controller(obj: &Bound<'_, PyAny>, n: usize) -> PyResult<AnyCo
 #[pymethods]
 impl PyClosedLoop {
     #[new]
-    #[pyo3(signature = (controller, reference, effects, **kwargs))]
+    #[pyo3(signature = (controller, reference, effects, *, dt=None, **kwargs))]
     fn new(
         py: Python<'_>,
         controller: &Bound<'_, PyAny>,
         reference: &Bound<'_, PyAny>,
         effects: PyRef<'_, PyPlantEffects>,
+        dt: Option<f64>,
         kwargs: Option<&Bound<'_, pyo3::types::PyDict>>,
     ) -> PyResult<Self> {
         let (trajectory, python_reference) = trajectory_arg(reference)?;
@@ -167,8 +168,8 @@ impl PyClosedLoop {
             kwargs,
             "ClosedLoop",
         )?;
-        let inner =
-            ClosedLoop::with_config(c, trajectory, effects.inner.clone(), config).param_err(py)?;
+        let inner = ClosedLoop::with_step(c, trajectory, effects.inner.clone(), config, dt)
+            .param_err(py)?;
         Ok(PyClosedLoop {
             inner,
             q: vec![0.0; n],
@@ -311,6 +312,12 @@ impl PyClosedLoop {
     #[getter]
     fn delay_steps(&self) -> usize {
         self.inner.config().delay_steps
+    }
+
+    /// The simulation step the loop was built for (`dt=`), or None.
+    #[getter]
+    fn dt(&self) -> Option<f64> {
+        self.inner.step_size()
     }
 
     /// The noise figures of the q and q' the controller sees, for a

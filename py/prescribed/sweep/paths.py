@@ -15,7 +15,8 @@ A new parameter needs no code.
 - A key sampled over names (``loop.qd_estimator = { dist = "grid",
   values = ["difference", "levant"] }``) draws the index of a name.
 - An optional key of ``[loop]`` or ``[design]`` (``torque_limit``,
-  ``encoder_counts``, ``torque_rate_limit``) is left out at the value inf.
+  ``encoder_counts``, ``torque_rate_limit``, and ``noise_cutoff_hz``, whose
+  default is inf: white noise) is left out at the value inf.
 - ``CONTROLLER.ablation`` takes the names of the ablations the controller
   declares (``prescribed.controller_declared``), or ``"none"``; a name sets
   the keys of the controller's table its declaration lists, over every
@@ -192,7 +193,10 @@ def path_params(tables: dict[str, dict[str, Any]], exp: dict[str, Any], controll
                 raise where.error(["params", table, key],
                                   f"`{path}` is not a key of the experiment's [{table}] "
                                   f"(its keys: {', '.join(sorted(have)) or 'none'})")
-            optional = table in ("loop", "design") and key not in default_loop and key != "plant_gain_min"
+            # Optional: a key the default loop leaves out, or whose default is inf
+            # (noise_cutoff_hz: white); inf then leaves it out, at its default.
+            optional = table in ("loop", "design") and key != "plant_gain_min" and \
+                (key not in default_loop or default_loop[key] == math.inf)
             info = path_info(path, have.get(key), optional)
             if is_ablation:
                 info = dataclasses.replace(info, doc=f"one of {table}'s declared ablations, by name "

@@ -334,7 +334,7 @@ class Setup:
             effects = effects.tabulated(float(self.cfg.dt), self.steps)
         python = dict(self.cfg.python_controllers)
         ctrl = copy.deepcopy(python[controller]) if controller in python else self.controller(s, controller)
-        return ClosedLoop(ctrl, self.reference, effects, **loop_options(self.cfg, s, config))
+        return ClosedLoop(ctrl, self.reference, effects, dt=float(self.cfg.dt), **loop_options(self.cfg, s, config))
 
 
 def controllers(cfg: SweepConfig) -> tuple[str, ...]:
