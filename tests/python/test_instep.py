@@ -38,6 +38,9 @@ LOOP_OPTIONS = [
     {"delay_steps": 3},
     {"control_period": 4},
     {"torque_limit": 250.0},
+    # The loop effects no design states (they need the simulation step).
+    {"actuator_lag": 0.002, "torque_limit": 250.0, "dt": 0.001},
+    {"noise_q": 1e-4, "noise_qd": 1e-3, "seed": 3, "noise_cutoff_hz": 20.0, "dt": 0.001},
 ]
 
 

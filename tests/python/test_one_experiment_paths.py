@@ -25,7 +25,7 @@ from prescribed.sweep.runner import run_sweep
 
 LOOPS = {
     "paper": ('[loop]\ndelay_steps = 1\nencoder_counts = 131072\nqd_estimator = "difference"\n'
-              "torque_limit = 300.0\n"),
+              "torque_limit = 300.0\nactuator_lag = 0.002\nnoise_q = 1e-5\nnoise_cutoff_hz = 100.0\n"),
     "panda": ('[loop]\ndelay_steps = 1\nencoder_counts = 131072\nqd_estimator = "difference"\n'
               'torque_limit = "model"\n'),
 }
