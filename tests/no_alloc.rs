@@ -139,7 +139,8 @@ fn run(
     let home: Vec<f64> = (0..n).map(|i| 0.3 + 0.1 * i as f64).collect();
     let r = reference(&home);
     let effects = PlantEffects::new(effects_config(n), n).unwrap();
-    let mut cl = ClosedLoop::with_config(controller.clone(), r.clone(), effects, config).unwrap();
+    let mut cl =
+        ClosedLoop::with_step(controller.clone(), r.clone(), effects, config, Some(DT)).unwrap();
     let mut alone = controller;
     let r0 = r.eval(0.0).unwrap();
     let mut plant = RigidPlant::new(
@@ -195,6 +196,8 @@ fn harsh() -> LoopConfig {
         torque_limit: Some(TorqueLimit::All(500.0)),
         qd_estimator: QdEstimator::Levant,
         torque_rate_limit: Some(1e5),
+        actuator_lag: 2e-3,
+        noise_cutoff_hz: 20.0,
         ..LoopConfig::default()
     }
 }
