@@ -23,9 +23,11 @@ from prescribed.resources import CONFIGS_DIR
 from prescribed.sweep.config import parse_sweep_config
 from prescribed.sweep.runner import run_sweep
 
+# (No noise: a one-sample sweep draws its own noise seed. The cut-off is
+# read and checked on every path; it colours nothing without noise.)
 LOOPS = {
     "paper": ('[loop]\ndelay_steps = 1\nencoder_counts = 131072\nqd_estimator = "difference"\n'
-              "torque_limit = 300.0\nactuator_lag = 0.002\nnoise_q = 1e-5\nnoise_cutoff_hz = 100.0\n"),
+              "torque_limit = 300.0\nactuator_lag = 0.002\nnoise_cutoff_hz = 100.0\n"),
     "panda": ('[loop]\ndelay_steps = 1\nencoder_counts = 131072\nqd_estimator = "difference"\n'
               'torque_limit = "model"\n'),
 }
