@@ -147,3 +147,28 @@ def test_a_run_writes_the_keys_beside_its_results(tmp_path):
     assert "actuator_lag = 0.002" in written and "noise_cutoff_hz = 100.0" in written
     design = written.split("[design]")[1] if "[design]" in written else ""
     assert "actuator_lag" not in design.split("\n[")[0]
+
+
+def test_the_in_step_userdata_holds_the_lag_and_noise_state_of_the_python_loop(case):
+    """After a run inside MuJoCo's step, the userdata's state block is the
+    Python-driven loop's state() after the same steps, bit for bit: the
+    lagged torque and the coloured noise included (its last 3 + 6 values)."""
+    from prescribed.batch import run_batch
+
+    cfg, cfg_dict, arm, plant, ref, eff, q0 = case
+    envelope = cfg.pp_itsmc(arm)
+    ctrl = pp.PpItsmcRobust(arm, **{**cfg_dict["pp_itsmc"], "torque_limit": 400.0})
+    opts = dict(actuator_lag=0.002, noise_cutoff_hz=20.0, noise_q=1e-5, noise_qd=1e-4, torque_limit=400.0,
+                delay_steps=2, seed=9)
+    steps = 300
+    py_loop = pp.ClosedLoop(ctrl, ref, eff, dt=DT, **opts)
+    a = run_episode(plant, py_loop, steps, q0, np.zeros(3), ref, envelope.psi, "a")
+    assert a.status == "ok"
+    res = run_batch(plant.model, [pp.ClosedLoop(ctrl, ref, eff, dt=DT, **opts)], [0], q0[None, :],
+                    np.zeros((1, 3)), steps, envelope, 0.1)
+    assert res.status == ["ok"]
+    off, _ = layout(3, 2)["blocks"]["state"]
+    state = py_loop.state()
+    held = res.userdata[0, off:off + len(state)]
+    assert np.array_equal(held, state)
+    assert np.all(state[-9:-6] != 0.0) and np.all(state[-6:] != 0.0)
