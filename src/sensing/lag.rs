@@ -17,7 +17,7 @@
 //! ```
 //!
 //! the zero-order-hold equivalent of the lag (Franklin, Powell and Workman,
-//! *Digital Control of Dynamic Systems*, 3rd ed., §6.3.2), with no error
+//! *Digital Control of Dynamic Systems*, 3rd ed., §6.3, hold equivalents), with no error
 //! from the step size. The second form is the one computed: when
 //! `e^{-h/T}` underflows to 0 (`T < h / 745`) it is `tau_c[k]` exactly, so
 //! the lag going to 0 is the unlagged loop bit for bit.
