@@ -172,3 +172,21 @@ def test_the_in_step_userdata_holds_the_lag_and_noise_state_of_the_python_loop(c
     held = res.userdata[0, off:off + len(state)]
     assert np.array_equal(held, state)
     assert np.all(state[-9:-6] != 0.0) and np.all(state[-6:] != 0.0)
+
+
+@pytest.mark.parametrize("table,line,key", [
+    ("[params.loop]\nactuator_lag = { dist = \"grid\", values = [0.0, -0.001] }\n", 7, "params.loop.actuator_lag"),
+    ("[params.loop]\nnoise_q = 1e-5\nnoise_cutoff_hz = { dist = \"grid\", values = [inf, 800.0] }\n", 8,
+     "params.loop.noise_cutoff_hz"),
+    ("[params.loop]\nnoise_cutoff_hz = { dist = \"grid\", values = [0.0] }\n", 7, "params.loop.noise_cutoff_hz"),
+    ("[design]\nnoise_q = 1e-5\n\n[params.design]\nactuator_lag = 0.002\n", 10, "params.design.actuator_lag"),
+])
+def test_a_sweep_refuses_bad_figures_with_its_file_line_and_key(table, line, key):
+    from prescribed.sweep.config import parse_sweep_config
+    from prescribed.sweep.schema import SweepConfigError
+
+    text = ('[sweep]\nseed = 1\nsamples = 2\ncontrollers = ["pp_itsmc"]\n\n' + table)
+    with pytest.raises(SweepConfigError) as err:
+        parse_sweep_config(text, "bad.toml")
+    msg = str(err.value)
+    assert f"line {line}" in msg and key in msg, msg
