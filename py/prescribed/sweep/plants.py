@@ -341,7 +341,7 @@ class Setup:
         python = dict(self.cfg.python_controllers)
         ctrl = (copy.deepcopy(python[controller]) if controller in python
                 else self.controller(s, controller, gains))
-        return ClosedLoop(ctrl, self.reference, effects, **loop_options(self.cfg, s, config))
+        return ClosedLoop(ctrl, self.reference, effects, dt=float(self.cfg.dt), **loop_options(self.cfg, s, config))
 
 
 def controllers(cfg: SweepConfig) -> tuple[str, ...]:
