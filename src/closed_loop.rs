@@ -13,8 +13,6 @@
 
 use std::sync::Arc;
 
-use serde::{Deserialize, Serialize};
-
 pub use crate::control::torque_limit::TorqueLimit;
 use crate::control::{AnyController, Controller};
 use crate::error::{check_finite, check_vector, rule, Error, Result};
@@ -22,64 +20,45 @@ use crate::plant::PlantEffects;
 use crate::sensing::{
     figures, Encoder, EncoderCounts, QdEstimator, SensorFigures, VelocityEstimator,
 };
+use crate::toml_table::toml_table;
 use crate::trajectory::JointTrajectory;
 
-/// How the controller meets the plant: sensing and actuation effects.
-/// The default is the paper's ideal loop (exact, immediate, unlimited).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct LoopConfig {
-    /// Standard deviation of Gaussian noise added to each measured q, rad.
-    pub noise_q: f64,
-    /// Standard deviation of Gaussian noise added to each measured q', rad/s.
-    pub noise_qd: f64,
-    /// The controller sees the measurement of this many steps ago.
-    pub delay_steps: usize,
-    /// |tau_i| is limited to this (N m): one bound for every joint or one
-    /// per joint (a plant's actuator ranges); `None`: no limit.
-    pub torque_limit: Option<TorqueLimit>,
-    /// The controller runs every this many simulation steps; the torque is
-    /// held in between (zero-order hold).
-    pub control_period: usize,
-    /// Seed of the measurement noise (noise of step k is a function of
-    /// (seed, k, joint) only, so a simulation is reproducible from its seed).
-    pub seed: u64,
-    /// Encoder counts per revolution (one for every joint, or one per
-    /// joint): the measured q is quantised to `2 pi / counts`. `None`: exact.
-    pub encoder_counts: Option<EncoderCounts>,
-    /// Where the controller's q' comes from: `measured` (with `noise_qd`),
-    /// or estimated from the measured q: `difference` or `levant`.
-    pub qd_estimator: QdEstimator,
-    /// Cut-off of the low-pass after the backward difference, Hz (`inf`: none).
-    pub qd_filter_hz: f64,
-    /// Levant's differentiator: the bound L on |q''|, rad/s^2.
-    pub levant_lipschitz: f64,
-    /// Levant's differentiator: lambda0 (the sgn term's gain).
-    pub levant_lambda0: f64,
-    /// Levant's differentiator: lambda1 (the square-root term's gain).
-    pub levant_lambda1: f64,
-    /// The applied torque changes by at most this per second (N m / s),
-    /// from 0 at t = 0, every simulation step; `None`: no limit.
-    pub torque_rate_limit: Option<f64>,
-}
-
-impl Default for LoopConfig {
-    fn default() -> Self {
-        LoopConfig {
-            noise_q: 0.0,
-            noise_qd: 0.0,
-            delay_steps: 0,
-            torque_limit: None,
-            control_period: 1,
-            seed: 0,
-            encoder_counts: None,
-            qd_estimator: QdEstimator::Measured,
-            qd_filter_hz: 50.0,
-            levant_lipschitz: 100.0,
-            levant_lambda0: 1.1,
-            levant_lambda1: 1.5,
-            torque_rate_limit: None,
-        }
+toml_table! {
+    /// How the controller meets the plant: sensing and actuation effects.
+    /// The default is the paper's ideal loop (exact, immediate, unlimited).
+    pub struct LoopConfig {
+        /// Standard deviation of Gaussian noise added to each measured q, rad.
+        noise_q: f64 = 0.0,
+        /// Standard deviation of Gaussian noise added to each measured q', rad/s.
+        noise_qd: f64 = 0.0,
+        /// The controller sees the measurement of this many steps ago.
+        delay_steps: usize = 0,
+        /// |tau_i| is limited to this (N m): one bound for every joint or one
+        /// per joint (a plant's actuator ranges); `None`: no limit.
+        torque_limit: Option<TorqueLimit> = None,
+        /// The controller runs every this many simulation steps; the torque is
+        /// held in between (zero-order hold).
+        control_period: usize = 1,
+        /// Seed of the measurement noise (noise of step k is a function of
+        /// (seed, k, joint) only, so a simulation is reproducible from its seed).
+        seed: u64 = 0,
+        /// Encoder counts per revolution (one for every joint, or one per
+        /// joint): the measured q is quantised to `2 pi / counts`. `None`: exact.
+        encoder_counts: Option<EncoderCounts> = None,
+        /// Where the controller's q' comes from: `measured` (with `noise_qd`),
+        /// or estimated from the measured q: `difference` or `levant`.
+        qd_estimator: QdEstimator = QdEstimator::Measured,
+        /// Cut-off of the low-pass after the backward difference, Hz (`inf`: none).
+        qd_filter_hz: f64 = 50.0,
+        /// Levant's differentiator: the bound L on |q''|, rad/s^2.
+        levant_lipschitz: f64 = 100.0,
+        /// Levant's differentiator: lambda0 (the sgn term's gain).
+        levant_lambda0: f64 = 1.1,
+        /// Levant's differentiator: lambda1 (the square-root term's gain).
+        levant_lambda1: f64 = 1.5,
+        /// The applied torque changes by at most this per second (N m / s),
+        /// from 0 at t = 0, every simulation step; `None`: no limit.
+        torque_rate_limit: Option<f64> = None,
     }
 }
 

@@ -14,67 +14,56 @@ use crate::design::{Design, DesignSpec, LoopSpec};
 use crate::error::{check_vector, qualify, rule, Error, Result};
 use crate::model::SerialChain;
 use crate::plant::EffectsConfig;
+use crate::toml_table::toml_table;
 use crate::trajectory::{PaperPath, ReferenceSpec};
 
-/// Timing and initial state of a run (the paper leaves them open).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct RunConfig {
-    /// Episode length, s.
-    pub duration: f64,
-    /// Simulation (and control) step, s.
-    pub dt: f64,
-    /// Transient excluded from the steady-state metrics, s.
-    pub transient: f64,
-    /// q(0) - q_d(0), rad.
-    pub q0_offset: Vec<f64>,
-    /// q'(0), rad/s.
-    pub qd0: Vec<f64>,
-}
-
-impl Default for RunConfig {
-    fn default() -> Self {
-        RunConfig {
-            duration: 20.0,
-            dt: 0.001,
-            transient: 2.0,
-            q0_offset: vec![0.2, -0.1, 0.15],
-            qd0: vec![0.0, 0.0, 0.0],
-        }
+toml_table! {
+    /// Timing and initial state of a run (the paper leaves them open).
+    pub struct RunConfig {
+        /// Episode length, s.
+        duration: f64 = 20.0,
+        /// Simulation (and control) step, s.
+        dt: f64 = 0.001,
+        /// Transient excluded from the steady-state metrics, s.
+        transient: f64 = 2.0,
+        /// q(0) - q_d(0), rad.
+        q0_offset: Vec<f64> = vec![0.2, -0.1, 0.15],
+        /// q'(0), rad/s.
+        qd0: Vec<f64> = vec![0.0, 0.0, 0.0],
     }
 }
 
-/// The plant's model: which MJCF (for MuJoCo) and how its links are scaled.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct ModelConfig {
-    /// MJCF file of the plant, relative to the TOML file's folder or
-    /// absolute; `None` is `models/arm3dof/arm3dof.xml` (or `robot`'s).
-    pub mjcf: Option<String>,
-    /// A shipped robot by name (`prescribed.robots.names()`: `panda`,
-    /// `iiwa`, `ur5e`, `arm3dof`); exclusive with `mjcf`.
-    pub robot: Option<String>,
-    /// Rotor inertia (kg m^2) added to every arm joint's armature in the
-    /// MJCF before both the nominal model and the plant are made of it: a
-    /// property of the motors the controller knows (`None`: the file's).
-    pub armature: Option<f64>,
-    /// Nominal-model TOML (`None`: the built-in arm).
-    pub nominal: Option<String>,
-    /// Every link's mass and inertia times this in the plant (paper: 1.3).
-    pub mass_scale: f64,
-    /// The end effector: a site or body of the MJCF (`None`: a site named
-    /// `end_effector`, or the shipped robot's own).
-    pub end_effector: Option<String>,
-    /// The arm's hinges by name, base to tip, in a file with more joints (a
-    /// gripper's fingers); `None`: every hinge of the chain to the end
-    /// effector.
-    pub joints: Option<Vec<String>>,
-    /// Which of the MJCF's joint effects the controllers' nominal model
-    /// knows (`Link::damping`, `Link::frictionloss`); empty (the default):
-    /// neither, both are plant effects only. Not with `nominal`, whose
-    /// file states its own.
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub nominal_knows: Vec<JointEffect>,
+toml_table! {
+    /// The plant's model: which MJCF (for MuJoCo) and how its links are scaled.
+    pub struct ModelConfig {
+        /// MJCF file of the plant, relative to the TOML file's folder or
+        /// absolute; `None` is `models/arm3dof/arm3dof.xml` (or `robot`'s).
+        mjcf: Option<String> = None,
+        /// A shipped robot by name (`prescribed.robots.names()`: `panda`,
+        /// `iiwa`, `ur5e`, `arm3dof`); exclusive with `mjcf`.
+        robot: Option<String> = None,
+        /// Rotor inertia (kg m^2) added to every arm joint's armature in the
+        /// MJCF before both the nominal model and the plant are made of it: a
+        /// property of the motors the controller knows (`None`: the file's).
+        armature: Option<f64> = None,
+        /// Nominal-model TOML (`None`: the built-in arm).
+        nominal: Option<String> = None,
+        /// Every link's mass and inertia times this in the plant (paper: 1.3).
+        mass_scale: f64 = 1.3,
+        /// The end effector: a site or body of the MJCF (`None`: a site named
+        /// `end_effector`, or the shipped robot's own).
+        end_effector: Option<String> = None,
+        /// The arm's hinges by name, base to tip, in a file with more joints (a
+        /// gripper's fingers); `None`: every hinge of the chain to the end
+        /// effector.
+        joints: Option<Vec<String>> = None,
+        /// Which of the MJCF's joint effects the controllers' nominal model
+        /// knows (`Link::damping`, `Link::frictionloss`); empty (the default):
+        /// neither, both are plant effects only. Not with `nominal`, whose
+        /// file states its own.
+        #[serde(skip_serializing_if = "Vec::is_empty")]
+        nominal_knows: Vec<JointEffect> = Vec::new(),
+    }
 }
 
 /// A joint effect of the MJCF the nominal model may know
@@ -86,21 +75,6 @@ pub enum JointEffect {
     Damping,
     /// Dry joint friction (`frictionloss`): `f sign(qd)`.
     Frictionloss,
-}
-
-impl Default for ModelConfig {
-    fn default() -> Self {
-        ModelConfig {
-            mjcf: None,
-            robot: None,
-            armature: None,
-            nominal: None,
-            mass_scale: 1.3,
-            end_effector: None,
-            joints: None,
-            nominal_knows: Vec::new(),
-        }
-    }
 }
 
 /// A whole experiment: the tables `run`, `model`, `plant`, `path`, and one

@@ -30,6 +30,7 @@ pub mod performance;
 pub mod plant;
 pub mod sensing;
 pub mod time_grid;
+pub mod toml_table;
 pub mod trajectory;
 
 /// The PyO3 bindings (`prescribed._core`); public only for the controller

@@ -27,8 +27,9 @@ use crate::error::{check_len, rule, Result};
 ///   `reaching_law()`.
 ///
 /// The struct is flat (its `[name]` table's keys, in this order; serde's
-/// `flatten` would lose `deny_unknown_fields`), `#[serde(deny_unknown_fields,
-/// default)]`, with `Default` from the defaults.
+/// `flatten` would lose `deny_unknown_fields`), declared by
+/// `crate::toml_table::toml_table!` (`#[serde(deny_unknown_fields,
+/// default)]`, with `Default` from the defaults).
 ///
 /// ```ignore
 /// controller_params! {
@@ -160,18 +161,10 @@ macro_rules! controller_params {
     (@munch [$(#[$meta:meta])*] $name:ident
         [$($(#[$f:meta])* $field:ident : $ty:ty = $default:expr $(=> $rule:ident)?,)*]
         [$($imp:tt)*]) => {
-        $(#[$meta])*
-        #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-        #[serde(deny_unknown_fields, default)]
-        pub struct $name {
-            $($(#[$f])* pub $field: $ty,)*
-        }
-
-        impl Default for $name {
-            fn default() -> Self {
-                $name {
-                    $($field: $default,)*
-                }
+        $crate::toml_table::toml_table! {
+            $(#[$meta])*
+            pub struct $name {
+                $($(#[$f])* $field: $ty = $default,)*
             }
         }
 

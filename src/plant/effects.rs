@@ -2,46 +2,31 @@
 //! `-(s_f f_r(q') + s_d tau_d(t, q))` (eq. 1), with on/off switches and scales
 //! read from TOML (`[plant]` table of an experiment file).
 
-use serde::{Deserialize, Serialize};
-
 use std::sync::Arc;
 
 use super::disturbance::Disturbance;
 use super::disturbance_table::DisturbanceTable;
 use super::friction::Friction;
 use crate::error::{rule, Error, Result};
+use crate::toml_table::toml_table;
 
-/// The TOML form; absent models default to the paper's.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct EffectsConfig {
-    /// Inject friction.
-    pub friction: bool,
-    /// Inject the disturbance.
-    pub disturbance: bool,
-    /// Multiplies the friction torque.
-    pub friction_scale: f64,
-    /// Multiplies the disturbance torque.
-    pub disturbance_scale: f64,
-    /// Multiplies every disturbance frequency.
-    pub frequency_scale: f64,
-    /// Friction coefficients (default: the paper's).
-    pub friction_model: Option<Friction>,
-    /// Disturbance terms (default: the paper's).
-    pub disturbance_model: Option<Disturbance>,
-}
-
-impl Default for EffectsConfig {
-    fn default() -> Self {
-        EffectsConfig {
-            friction: true,
-            disturbance: true,
-            friction_scale: 1.0,
-            disturbance_scale: 1.0,
-            frequency_scale: 1.0,
-            friction_model: None,
-            disturbance_model: None,
-        }
+toml_table! {
+    /// The TOML form; absent models default to the paper's.
+    pub struct EffectsConfig {
+        /// Inject friction.
+        friction: bool = true,
+        /// Inject the disturbance.
+        disturbance: bool = true,
+        /// Multiplies the friction torque.
+        friction_scale: f64 = 1.0,
+        /// Multiplies the disturbance torque.
+        disturbance_scale: f64 = 1.0,
+        /// Multiplies every disturbance frequency.
+        frequency_scale: f64 = 1.0,
+        /// Friction coefficients (default: the paper's).
+        friction_model: Option<Friction> = None,
+        /// Disturbance terms (default: the paper's).
+        disturbance_model: Option<Disturbance> = None,
     }
 }
 
@@ -67,14 +52,12 @@ pub struct PlantEffects {
     table: Option<Arc<DisturbanceTable>>,
 }
 
-/// Equal configurations are equal effects, tabulated or not (the table only
-/// caches values the configuration determines).
+/// Equal configurations for as many joints are equal effects, tabulated or
+/// not: the friction and the disturbance are built from them, and the table
+/// only caches values they determine.
 impl PartialEq for PlantEffects {
     fn eq(&self, other: &Self) -> bool {
-        self.config == other.config
-            && self.friction == other.friction
-            && self.disturbance == other.disturbance
-            && self.n == other.n
+        self.config == other.config && self.n == other.n
     }
 }
 
