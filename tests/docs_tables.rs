@@ -18,12 +18,12 @@
 use std::path::Path;
 
 use prescribed::control::implicit_sta::{
-    estimated_spectral_radius, implicit_spectral_radius, implicit_surface_spectral_radius,
+    estimated_spectral_radius, implicit_loop_matrix, implicit_surface_loop_matrix,
     implicit_surface_spectral_radius_delayed,
 };
 use prescribed::control::params::PpItsmcParams;
 use prescribed::control::sampled_data::{
-    critical_x, critical_x_closed_form, dead_band_noise, r0, sigma_s,
+    critical_x, critical_x_closed_form, dead_band_noise, matrix_spectral_radius, r0, sigma_s,
 };
 use prescribed::control::surface_loop::{continuous_gain_limit, SurfaceLoop};
 
@@ -484,7 +484,7 @@ fn robust_without_the_phi_cap() {
         for (d, pred) in cases {
             let implicit = |phi: f64| {
                 if d == 0 {
-                    implicit_surface_spectral_radius(KP, A20, A40, H, b, phi)
+                    matrix_spectral_radius(&implicit_surface_loop_matrix(KP, A20, A40, H, b, phi))
                 } else {
                     implicit_surface_spectral_radius_delayed(&surface(b, d, pred), phi)
                 }
@@ -530,7 +530,7 @@ fn implicit_the_derivation() {
     let sec = section(IMPLICIT, "## Derivation");
     let p = prose(&sec);
     let imp = |phi: f64, b: f64, d: usize, pred: bool| {
-        implicit_spectral_radius(A20, A40, phi * H, b, d, pred)
+        matrix_spectral_radius(&implicit_loop_matrix(A20, A40, phi * H, b, d, pred))
     };
 
     // (I8)
@@ -659,7 +659,9 @@ fn implicit_the_derivation() {
         for (cell, &phi) in row[2..].iter().zip(&phis) {
             let r = match row[1].as_str() {
                 "explicit" => surface(b, 0, false).spectral_radius(phi),
-                "implicit" => implicit_surface_spectral_radius(KP, A20, A40, H, b, phi),
+                "implicit" => {
+                    matrix_spectral_radius(&implicit_surface_loop_matrix(KP, A20, A40, H, b, phi))
+                }
                 s => panic!("law {s:?}"),
             };
             rounds(cell, r, &format!("(I14) b {b} {} phi {phi}", row[1]));

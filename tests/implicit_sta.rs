@@ -9,10 +9,11 @@ use proptest::prelude::*;
 
 use prescribed::control::implicit_sta::{
     conditioned_step, disturbance_estimate, estimated_loop_matrix, estimated_spectral_radius,
-    explicit_step, implicit_loop_matrix, implicit_spectral_radius, implicit_step, solve_inclusion,
-    ImplicitSta, ImplicitStep,
+    explicit_step, implicit_loop_matrix, implicit_step, solve_inclusion, ImplicitSta, ImplicitStep,
 };
-use prescribed::control::sampled_data::{critical_x_closed_form, spectral_radius};
+use prescribed::control::sampled_data::{
+    critical_x_closed_form, matrix_spectral_radius, spectral_radius,
+};
 use prescribed::control::AdaptiveSuperTwisting;
 
 /// Table I: a10, a20, a30, a40 = 10, 10, 30, 200.
@@ -336,15 +337,18 @@ fn eigenvalues_far_above_the_explicit_limit() {
         let ex = spectral_radius(10.0, 200.0, x, 0);
         assert_eq!(ex < 1.0, phi < phi_star, "explicit at phi {phi}: {ex}");
         for b in [0.2, 0.28, 0.5, 1.0, 1.5, 1.9] {
-            let im = implicit_spectral_radius(10.0, 200.0, x, b, 0, false);
+            let im = matrix_spectral_radius(&implicit_loop_matrix(10.0, 200.0, x, b, 0, false));
             assert!(im < 1.0, "implicit, phi {phi}, b {b}: {im}");
         }
     }
     // The limit phi -> infinity is the dead-beat s_{k+1} = (1 - b) s_k.
-    let r = implicit_spectral_radius(10.0, 200.0, 1e6 * H, 0.5, 0, false);
+    let r = matrix_spectral_radius(&implicit_loop_matrix(10.0, 200.0, 1e6 * H, 0.5, 0, false));
     assert!((r - 0.5).abs() < 1e-3, "{r}");
     for phi in [1e3, 1e4, 1e6] {
-        assert!(implicit_spectral_radius(10.0, 200.0, phi * H, 2.5, 0, false) > 1.0);
+        assert!(
+            matrix_spectral_radius(&implicit_loop_matrix(10.0, 200.0, phi * H, 2.5, 0, false))
+                > 1.0
+        );
     }
 }
 
@@ -358,7 +362,8 @@ fn eigenvalues_far_above_the_explicit_limit() {
 fn delay_needs_the_prediction() {
     for d in [2, 3] {
         for phi in [100.0, 1e3, 1e4] {
-            let r = implicit_spectral_radius(10.0, 200.0, phi * H, 1.0, d, false);
+            let r =
+                matrix_spectral_radius(&implicit_loop_matrix(10.0, 200.0, phi * H, 1.0, d, false));
             assert!(r > 1.0, "d {d} phi {phi}: {r}");
         }
     }
@@ -371,41 +376,62 @@ fn delay_needs_the_prediction() {
         (1.5, 2, 22.2),
         (1.5, 3, 14.1),
     ] {
-        let below = implicit_spectral_radius(10.0, 200.0, 0.99 * edge * H, b, d, false);
-        let above = implicit_spectral_radius(10.0, 200.0, 1.01 * edge * H, b, d, false);
+        let below = matrix_spectral_radius(&implicit_loop_matrix(
+            10.0,
+            200.0,
+            0.99 * edge * H,
+            b,
+            d,
+            false,
+        ));
+        let above = matrix_spectral_radius(&implicit_loop_matrix(
+            10.0,
+            200.0,
+            1.01 * edge * H,
+            b,
+            d,
+            false,
+        ));
         assert!(below < 1.0 && above > 1.0, "b {b} d {d}: {below} {above}");
     }
     // b = 0.5 without prediction: stable at every phi up to 2 periods.
     for d in 0..=2 {
         for phi in [1.0, 10.0, 50.0, 100.0, 1e3, 1e4, 1e6] {
-            let r = implicit_spectral_radius(10.0, 200.0, phi * H, 0.5, d, false);
+            let r =
+                matrix_spectral_radius(&implicit_loop_matrix(10.0, 200.0, phi * H, 0.5, d, false));
             assert!(r < 1.0, "b 0.5 d {d} phi {phi}: {r}");
         }
     }
-    let r = implicit_spectral_radius(10.0, 200.0, 1e4 * H, 1.0, 1, false);
+    let r = matrix_spectral_radius(&implicit_loop_matrix(10.0, 200.0, 1e4 * H, 1.0, 1, false));
     assert!((r - 1.0).abs() < 1e-3, "{r}");
     // A lighter-than-model gain below 1 with one period: stable (|l|^2 -> b).
-    let r = implicit_spectral_radius(10.0, 200.0, 1e6 * H, 0.5, 1, false);
+    let r = matrix_spectral_radius(&implicit_loop_matrix(10.0, 200.0, 1e6 * H, 0.5, 1, false));
     assert!((r - 0.5f64.sqrt()).abs() < 1e-3, "{r}");
     // Not for every b < 2 at every phi: b = 1.9 with 3 periods loses it
     // near phi = 50 (the limit phi -> infinity alone is stable for b < 2).
-    assert!(implicit_spectral_radius(10.0, 200.0, 50.0 * H, 1.9, 3, true) > 1.0);
+    assert!(
+        matrix_spectral_radius(&implicit_loop_matrix(10.0, 200.0, 50.0 * H, 1.9, 3, true)) > 1.0
+    );
     for d in 1..=3 {
         for b in [0.2, 0.28, 0.5, 1.0, 1.5, 1.8] {
             for phi in [1.0, 10.0, 50.0, 100.0, 1e3, 1e4, 1e6] {
-                let r = implicit_spectral_radius(10.0, 200.0, phi * H, b, d, true);
+                let r =
+                    matrix_spectral_radius(&implicit_loop_matrix(10.0, 200.0, phi * H, b, d, true));
                 assert!(r < 1.0, "predicted d {d} b {b} phi {phi}: {r}");
             }
             if b != 1.0 {
-                let r = implicit_spectral_radius(10.0, 200.0, 1e6 * H, b, d, true);
+                let r =
+                    matrix_spectral_radius(&implicit_loop_matrix(10.0, 200.0, 1e6 * H, b, d, true));
                 let want = (1.0f64 - b).abs().powf(1.0 / (d as f64 + 1.0));
                 assert!((r - want).abs() < 1e-2, "d {d} b {b}: {r} vs {want}");
             }
         }
         // On the model the prediction is exact: the delay-free radius.
         for phi in [1.0, 10.0, 50.0, 100.0] {
-            let r0 = implicit_spectral_radius(10.0, 200.0, phi * H, 1.0, 0, false);
-            let r = implicit_spectral_radius(10.0, 200.0, phi * H, 1.0, d, true);
+            let r0 =
+                matrix_spectral_radius(&implicit_loop_matrix(10.0, 200.0, phi * H, 1.0, 0, false));
+            let r =
+                matrix_spectral_radius(&implicit_loop_matrix(10.0, 200.0, phi * H, 1.0, d, true));
             assert!((r - r0).abs() < 1e-6, "d {d} phi {phi}: {r} vs {r0}");
         }
     }
@@ -663,7 +689,7 @@ fn estimate_makes_the_offset_second_order() {
 #[test]
 fn estimated_loop_eigenvalues() {
     for phi in [1.0, 10.0, 50.0, 100.0] {
-        let r0 = implicit_spectral_radius(10.0, 200.0, phi * H, 1.0, 0, false);
+        let r0 = matrix_spectral_radius(&implicit_loop_matrix(10.0, 200.0, phi * H, 1.0, 0, false));
         let r = estimated_spectral_radius(10.0, 200.0, phi * H, 1.0);
         assert!((r - r0).abs() < 1e-6, "phi {phi}: {r} vs {r0}");
     }
@@ -712,7 +738,7 @@ fn estimated_loop_eigenvalues() {
 /// is still needed. b = 2 loses it at large phi.
 #[test]
 fn surface_loop_with_the_implicit_law() {
-    use prescribed::control::implicit_sta::implicit_surface_spectral_radius;
+    use prescribed::control::implicit_sta::implicit_surface_loop_matrix;
     use prescribed::control::surface_loop::{continuous_gain_limit, SurfaceLoop};
     let kp = 20.0;
     let explicit = |b: f64, phi: f64| {
@@ -728,7 +754,9 @@ fn surface_loop_with_the_implicit_law() {
         }
         .spectral_radius(phi)
     };
-    let implicit = |b: f64, phi: f64| implicit_surface_spectral_radius(kp, 10.0, 200.0, H, b, phi);
+    let implicit = |b: f64, phi: f64| {
+        matrix_spectral_radius(&implicit_surface_loop_matrix(kp, 10.0, 200.0, H, b, phi))
+    };
     for b in [0.1, 0.2, 0.28, 0.35, 0.5, 1.0, 1.5] {
         for phi in [10.0, 50.0, 100.0, 1e3, 1e4] {
             let r = implicit(b, phi);
@@ -780,7 +808,7 @@ fn surface_matrix_matches_the_iterated_step() {
 /// The table of docs/implicit_sta.md (I14), to its printed digits.
 #[test]
 fn surface_table_of_the_docs() {
-    use prescribed::control::implicit_sta::implicit_surface_spectral_radius;
+    use prescribed::control::implicit_sta::implicit_surface_loop_matrix;
     use prescribed::control::surface_loop::SurfaceLoop;
     let explicit = |b: f64, phi: f64| {
         SurfaceLoop {
@@ -806,7 +834,7 @@ fn surface_table_of_the_docs() {
     for (b, imp, want) in rows {
         for (phi, w) in phis.iter().zip(want) {
             let r = if imp {
-                implicit_surface_spectral_radius(20.0, 10.0, 200.0, H, b, *phi)
+                matrix_spectral_radius(&implicit_surface_loop_matrix(20.0, 10.0, 200.0, H, b, *phi))
             } else {
                 explicit(b, *phi)
             };
@@ -816,7 +844,9 @@ fn surface_table_of_the_docs() {
             );
         }
     }
-    let r = implicit_surface_spectral_radius(20.0, 10.0, 200.0, H, 2.0, 1e3);
+    let r = matrix_spectral_radius(&implicit_surface_loop_matrix(
+        20.0, 10.0, 200.0, H, 2.0, 1e3,
+    ));
     assert!((r - 1.0425).abs() <= 6e-5, "{r}");
 }
 
@@ -827,7 +857,7 @@ fn surface_table_of_the_docs() {
 #[test]
 fn delayed_surface_loop_with_the_implicit_law() {
     use prescribed::control::implicit_sta::{
-        implicit_surface_spectral_radius, implicit_surface_spectral_radius_delayed,
+        implicit_surface_loop_matrix, implicit_surface_spectral_radius_delayed,
     };
     use prescribed::control::surface_loop::SurfaceLoop;
     let sl = |b: f64, d: usize, predicted: bool| SurfaceLoop {
@@ -842,7 +872,8 @@ fn delayed_surface_loop_with_the_implicit_law() {
     };
     for b in [0.28, 1.0, 2.0] {
         for phi in [1.0, 10.0, 100.0, 1e3] {
-            let r0 = implicit_surface_spectral_radius(20.0, 10.0, 200.0, H, b, phi);
+            let r0 =
+                matrix_spectral_radius(&implicit_surface_loop_matrix(20.0, 10.0, 200.0, H, b, phi));
             let r = implicit_surface_spectral_radius_delayed(&sl(b, 0, false), phi);
             assert!((r - r0).abs() < 1e-9, "b {b} phi {phi}: {r} vs {r0}");
         }

@@ -16,9 +16,8 @@ use std::sync::Arc;
 use common::{assert_close, Sampler};
 use nalgebra::{DMatrix, DVector};
 use prescribed::config::ExperimentConfig;
-use prescribed::control::implicit_sta::{
-    implicit_step, implicit_surface_loop_matrix, implicit_surface_spectral_radius,
-};
+use prescribed::control::implicit_sta::{implicit_step, implicit_surface_loop_matrix};
+use prescribed::control::sampled_data::matrix_spectral_radius;
 use prescribed::control::surface_loop::{continuous_gain_limit, SurfaceLoop};
 use prescribed::control::{
     Controller, PpItsmc, PpItsmcParams, PpItsmcRobust, PpItsmcRobustParams, ReachingDiscretisation,
@@ -334,7 +333,8 @@ fn the_linearised_wired_loop_has_the_implicit_surface_loops_eigenvalues_far_abov
         let base = PpItsmcParams::default();
         let (kp, a20, a40) = (base.kp, base.alpha20, base.alpha40);
         let expect = moduli(&implicit_surface_loop_matrix(kp, a20, a40, h, 1.0, phi));
-        let radius = implicit_surface_spectral_radius(kp, a20, a40, h, 1.0, phi);
+        let radius =
+            matrix_spectral_radius(&implicit_surface_loop_matrix(kp, a20, a40, h, 1.0, phi));
         assert!(radius < 1.0);
         let explicit_radius = SurfaceLoop {
             kp,
@@ -418,7 +418,11 @@ fn the_phi_floor_is_the_implicit_surface_loops_lower_edge() {
         let ce = PpItsmcRobust::new(arm(), p(EXPLICIT)).unwrap();
         let (fi, fe) = (ci.phi_low()[0], ce.phi_low()[0]);
         let q = PpItsmcRobustParams::default();
-        let rad = |phi| implicit_surface_spectral_radius(q.kp, q.alpha20, q.alpha40, 1e-3, b, phi);
+        let rad = |phi| {
+            matrix_spectral_radius(&implicit_surface_loop_matrix(
+                q.kp, q.alpha20, q.alpha40, 1e-3, b, phi,
+            ))
+        };
         assert!(rad(fi * (1.0 + 1e-6)) < 1.0, "b {b}: floor {fi}");
         assert!(rad(fi * (1.0 - 1e-6)) >= 1.0, "b {b}: floor {fi}");
         let routh = (0..=100000)

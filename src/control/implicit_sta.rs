@@ -367,20 +367,6 @@ pub fn implicit_loop_matrix(
     m
 }
 
-/// Spectral radius of [`implicit_loop_matrix`].
-pub fn implicit_spectral_radius(
-    alpha20: f64,
-    alpha40: f64,
-    x: f64,
-    plant_gain: f64,
-    delay: usize,
-    predicted: bool,
-) -> f64 {
-    super::sampled_data::matrix_spectral_radius(&implicit_loop_matrix(
-        alpha20, alpha40, x, plant_gain, delay, predicted,
-    ))
-}
-
 /// The linear part of the loop with the disturbance estimate (I13), no
 /// delay, plant gain `b`, at `x = phi h`. State
 /// `[s_k, zt_k, s_{k-1}, h u_{k-1}]`:
@@ -450,20 +436,6 @@ pub fn implicit_surface_loop_matrix(
         m[(2, k)] = if k == 2 { 1.0 } else { 0.0 } + h * h * a4 * y[k];
     }
     m
-}
-
-/// Spectral radius of [`implicit_surface_loop_matrix`].
-pub fn implicit_surface_spectral_radius(
-    kp: f64,
-    alpha20: f64,
-    alpha40: f64,
-    h: f64,
-    plant_gain: f64,
-    phi: f64,
-) -> f64 {
-    super::sampled_data::matrix_spectral_radius(&implicit_surface_loop_matrix(
-        kp, alpha20, alpha40, h, plant_gain, phi,
-    ))
 }
 
 /// [`implicit_surface_loop_matrix`] with the measurement delay and fix 6's
