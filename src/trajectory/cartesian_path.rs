@@ -29,14 +29,8 @@ impl CartesianPath {
     pub fn validate(&self) -> Result<()> {
         let dof = match self {
             CartesianPath::Paper(p) => return p.validate(),
-            CartesianPath::Waypoints(w) => {
-                w.validate()?;
-                w.dof()
-            }
-            CartesianPath::Sines(s) => {
-                s.validate()?;
-                s.dof()
-            }
+            CartesianPath::Waypoints(w) => w.validate()?,
+            CartesianPath::Sines(s) => s.validate()?,
         };
         if dof != 3 {
             return Err(Error::invalid(

@@ -48,8 +48,8 @@ impl SineSum {
     }
 
     /// One list of terms per joint, of equal lengths across amplitude,
-    /// omega and phase, every value finite.
-    pub fn validate(&self) -> Result<()> {
+    /// omega and phase, every value finite. Returns the number of joints.
+    pub fn validate(&self) -> Result<usize> {
         let n = self.offset.len();
         if n == 0 {
             return Err(Error::invalid("offset", "[]", "needs at least one joint"));
@@ -80,7 +80,7 @@ impl SineSum {
         if let Some(p) = &self.phase {
             shape("phase", p)?;
         }
-        Ok(())
+        Ok(n)
     }
 }
 

@@ -52,14 +52,8 @@ impl ReferenceSpec {
     pub fn validate(&self, n: usize) -> Result<()> {
         let dof = match self {
             ReferenceSpec::Paper => return Ok(()),
-            ReferenceSpec::Waypoints(w) => {
-                w.validate()?;
-                w.dof()
-            }
-            ReferenceSpec::Sines(s) => {
-                s.validate()?;
-                s.dof()
-            }
+            ReferenceSpec::Waypoints(w) => w.validate()?,
+            ReferenceSpec::Sines(s) => s.validate()?,
             ReferenceSpec::Cartesian(c) => return c.validate(n),
         };
         if dof != n {

@@ -40,8 +40,9 @@ impl WaypointTrajectory {
     }
 
     /// At least two waypoints, one per time, of equal finite lengths;
-    /// times finite, >= 0 and strictly increasing.
-    pub fn validate(&self) -> Result<()> {
+    /// times finite, >= 0 and strictly increasing. Returns the number of
+    /// joints (the waypoints' length).
+    pub fn validate(&self) -> Result<usize> {
         if self.points.len() < 2 {
             return Err(Error::invalid(
                 "points",
@@ -78,7 +79,7 @@ impl WaypointTrajectory {
                 ));
             }
         }
-        Ok(())
+        Ok(n)
     }
 }
 
