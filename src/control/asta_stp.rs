@@ -96,16 +96,11 @@ crate::joint_state! {
     }
 }
 
-/// The ASTA-STP law and its design (the gains).
-#[derive(Debug, Clone)]
-pub struct AstaStpLaw {
-    params: AstaStpParams,
-}
-
 /// The gain-decreasing adaptive super-twisting controller with its state.
-pub type AstaStp = Shell<AstaStpLaw>;
+pub type AstaStp = Shell<AstaStpParams>;
 
-impl Law for AstaStpLaw {
+/// The law's design is its parameters (the gains).
+impl Law for AstaStpParams {
     const NAME: &'static str = "asta_stp";
     const SUMMARY: &'static str =
         "adaptive super-twisting whose gains also decrease (Shtessel, Taleb and Plestan 2012)";
@@ -125,12 +120,12 @@ impl Law for AstaStpLaw {
     type Work = ();
 
     fn design(_model: &SerialChain, params: AstaStpParams) -> Result<Self> {
-        Ok(AstaStpLaw { params })
+        Ok(params)
     }
 
     fn initial(&self, _i: usize) -> AstaStpJoint {
         AstaStpJoint {
-            alpha: self.params.alpha0,
+            alpha: self.alpha0,
             ..Default::default()
         }
     }
@@ -138,14 +133,14 @@ impl Law for AstaStpLaw {
     /// The signals of a fresh controller show the initial state: s = 0,
     /// alpha = alpha0, beta = 2 eps alpha0.
     fn initial_step(&self, _i: usize) -> [f64; 3] {
-        let p = &self.params;
+        let p = self;
         [0.0, p.alpha0, p.beta(p.alpha0)]
     }
 
     /// `a = q_d'' - lambda e' - u_sta` (eq. 9-11).
     fn command(&self, x: &Inputs<'_>, b: Buffers<'_, Self>) -> Result<()> {
         let (prev, next, steps, acc) = (b.prev, b.next, b.steps, b.acc);
-        let (p, dt) = (&self.params, x.dt);
+        let (p, dt) = (self, x.dt);
         for i in 0..acc.len() {
             let alpha = prev[i].alpha + prev[i].alpha_rate * dt;
             let nu = prev[i].nu + prev[i].nu_rate * dt;

@@ -50,14 +50,8 @@ controller_params! {
 /// Valid when the rules declared on its keys hold.
 impl LawParams for BlSmcParams {}
 
-/// The boundary-layer law and its design (the gains).
-#[derive(Debug, Clone)]
-pub struct BlSmcLaw {
-    params: BlSmcParams,
-}
-
 /// Boundary-layer SMC (stateless).
-pub type BlSmc = Shell<BlSmcLaw>;
+pub type BlSmc = Shell<BlSmcParams>;
 
 impl BlSmc {
     /// The latest sliding variable s per joint.
@@ -66,7 +60,8 @@ impl BlSmc {
     }
 }
 
-impl Law for BlSmcLaw {
+/// The law's design is its parameters (the gains).
+impl Law for BlSmcParams {
     const NAME: &'static str = "bl_smc";
     const SUMMARY: &'static str =
         "sliding mode with a boundary layer, sat(s/Phi) for sgn(s) (Slotine and Li 1991, sec. 7.2)";
@@ -83,7 +78,7 @@ impl Law for BlSmcLaw {
     type Work = ();
 
     fn design(_model: &SerialChain, params: BlSmcParams) -> Result<Self> {
-        Ok(BlSmcLaw { params })
+        Ok(params)
     }
 
     /// `a = q_d'' - lambda e' - k sat(s / Phi)`.
@@ -93,7 +88,7 @@ impl Law for BlSmcLaw {
             lambda,
             k,
             boundary_layer,
-        } = self.params;
+        } = *self;
         for i in 0..acc.len() {
             let e = x.q[i] - x.q_ref[i];
             let de = x.qd[i] - x.qd_ref[i];

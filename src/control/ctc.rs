@@ -66,14 +66,8 @@ crate::joint_state! {
     }
 }
 
-/// The CTC law and its design (the gains).
-#[derive(Debug, Clone)]
-pub struct CtcLaw {
-    params: CtcParams,
-}
-
 /// Computed-torque PID with its state: the error integral per joint.
-pub type Ctc = Shell<CtcLaw>;
+pub type Ctc = Shell<CtcParams>;
 
 impl Ctc {
     /// The error integral used by the latest call, per joint.
@@ -82,7 +76,8 @@ impl Ctc {
     }
 }
 
-impl Law for CtcLaw {
+/// The law's design is its parameters (the gains).
+impl Law for CtcParams {
     const NAME: &'static str = "ctc";
     const SUMMARY: &'static str =
         "computed-torque control with PID on the nominal model (Spong et al. 2006, sec. 8.3)";
@@ -95,13 +90,13 @@ impl Law for CtcLaw {
     type Work = ();
 
     fn design(_model: &SerialChain, params: CtcParams) -> Result<Self> {
-        Ok(CtcLaw { params })
+        Ok(params)
     }
 
     /// `a = q_d'' - Kd e' - Kp e - Ki integral(e)`.
     fn command(&self, x: &Inputs<'_>, b: Buffers<'_, Self>) -> Result<()> {
         let (prev, next, acc) = (b.prev, b.next, b.acc);
-        let CtcParams { kp, kd, ki } = self.params;
+        let CtcParams { kp, kd, ki } = *self;
         for i in 0..acc.len() {
             let integral = prev[i].integral + prev[i].e_prev * x.dt;
             let e = x.q[i] - x.q_ref[i];
