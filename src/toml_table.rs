@@ -1,5 +1,5 @@
 //! The struct of a TOML table whose keys are all optional, declared once
-//! with its defaults ([`toml_table!`]): the configuration tables
+//! with its defaults (`toml_table!`): the configuration tables
 //! (`[run]`, `[model]`, `[plant]`, `[loop]`) and, through
 //! `controller_params!`, every controller's parameters.
 
