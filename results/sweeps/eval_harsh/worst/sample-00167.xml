@@ -18,7 +18,7 @@
        frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.3333333333333333]]
        state_gain = [3.0, 2.0, 3.0]
        state_exponent = 0.8
-  loop (not in this file): noise_q = 3e-07, noise_qd = 0.0, delay_steps = 2, torque_limit = 200.0, control_period = 1, seed = 2733068371946270, qd_estimator = 'measured', qd_filter_hz = 50.0, levant_lipschitz = 100.0, levant_lambda0 = 1.1, levant_lambda1 = 1.5
+  loop (not in this file): noise_q = 3e-07, noise_qd = 0.0, delay_steps = 2, torque_limit = 200.0, control_period = 1, seed = 2733068371946270, qd_estimator = 'measured', qd_filter_hz = 50.0, levant_lipschitz = 100.0, levant_lambda0 = 1.1, levant_lambda1 = 1.5, actuator_lag = 0.0, noise_cutoff_hz = inf
   rebuild: python -m prescribed sweep CONFIG - -write-mjcf 167
 -->
 <mujoco model="arm3dof">
@@ -26,7 +26,7 @@
   <option timestep="0.001">
     <flag contact="disable" autoreset="disable" />
   </option>
-  <size nuserdata="359" nkey="1" />
+  <size nuserdata="377" nkey="1" />
   <default>
     <joint limited="false" />
     <geom contype="0" conaffinity="0" group="1" density="0" />

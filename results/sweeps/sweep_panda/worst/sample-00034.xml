@@ -18,7 +18,7 @@
        frequencies = [[2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.5], [2.0, 1.0, 0.5]]
        state_gain = [1.515, 1.536, 1.059, 0.933, 0.348, 0.2208, 0.1371]
        state_exponent = 0.8
-  loop (not in this file): noise_q = 0.0, noise_qd = 0.0, delay_steps = 0, control_period = 1, seed = 2533201315847032, qd_estimator = 'measured', qd_filter_hz = 50.0, levant_lipschitz = 100.0, levant_lambda0 = 1.1, levant_lambda1 = 1.5
+  loop (not in this file): noise_q = 0.0, noise_qd = 0.0, delay_steps = 0, control_period = 1, seed = 2533201315847032, qd_estimator = 'measured', qd_filter_hz = 50.0, levant_lipschitz = 100.0, levant_lambda0 = 1.1, levant_lambda1 = 1.5, actuator_lag = 0.0, noise_cutoff_hz = inf
   rebuild: python -m prescribed sweep CONFIG - -write-mjcf 34
   arm: prescribed.robots.mjcf('panda'); asset files are relative to its folder (prescribed.sweep.plants.compile_mjcf(cfg, text) compiles this file from anywhere)
 -->
@@ -27,7 +27,7 @@
   <option timestep="0.001">
     <flag autoreset="disable" />
   </option>
-  <size nuserdata="743" />
+  <size nuserdata="785" />
   <asset>
     <mesh name="link0" content_type="model/stl" file="meshes/link0.stl" />
     <mesh name="link1" content_type="model/stl" file="meshes/link1.stl" />
