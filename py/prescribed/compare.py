@@ -22,7 +22,9 @@ reference and plant, each tuned by one rule.
    (the sweep's seeded samples, plant builder and loop options, on the batch
    runner).
 
-Writes, each atomically: ``tuning.csv`` (every candidate), ``compare.csv``
+Writes into a hidden staging folder swapped in whole at the end
+(:func:`prescribed.io.staged_output_dir`: a run that fails part-way leaves
+the previous results as they were): ``tuning.csv`` (every candidate), ``compare.csv``
 (the table), ``logs/CONTROLLER-GAINS.csv`` (each evaluated row's per-step
 log, the columns of ``run``'s CSVs), ``config.toml`` (the experiment and
 every row's parameters),
@@ -621,62 +623,66 @@ def compare(config: str | Path, out: str | Path, sweep: Optional[str | Path] = N
             raise ValueError(f"controller {label!r}: {type(obj).__name__} has no torque(t, q, qd, q_ref, qd_ref, "
                              "qdd_ref) method")
         yours.append(Row(label, "yours", {}, budget="not tuned (written in Python)", obj=obj))
-    out = io.prepare_output_dir(out, overwrite=overwrite)
-    names = list(names) if names else controller_names()
-    for nm in names:
-        if nm not in controller_names():
-            raise ValueError(f"unknown controller {nm!r}; registered: {', '.join(controller_names())}")
-    cands, budget = tune(setup, names)
-    psi_inf = np.broadcast_to(setup.exp.psi_inf, (setup.arm.dof,))
-    chosen = [choose(cands, budget, nm, psi_inf) for nm in names]
-    rows: list[Row] = []
-    for nm in PAPER_PAIR:
-        if nm in names:
-            rows.append(Row(nm, "Table I", setup.base_params(nm), budget="-"))
-    for c, verdict in chosen:
-        rows.append(Row(c.controller, "tuned" if scaling(c.controller) else "default", c.params,
-                        c.kappa, c.rho, verdict))
-    rows += yours
-    ev = evaluate(setup, rows)
-    table = table_rows(ev)
+    # Every file goes into a hidden staging folder, swapped in whole at the end
+    # (:func:`prescribed.io.staged_output_dir`): a run that fails part-way
+    # leaves the previous results as they were.
+    final = Path(out)
+    with io.staged_output_dir(final, overwrite=overwrite) as out:
+        names = list(names) if names else controller_names()
+        for nm in names:
+            if nm not in controller_names():
+                raise ValueError(f"unknown controller {nm!r}; registered: {', '.join(controller_names())}")
+        cands, budget = tune(setup, names)
+        psi_inf = np.broadcast_to(setup.exp.psi_inf, (setup.arm.dof,))
+        chosen = [choose(cands, budget, nm, psi_inf) for nm in names]
+        rows: list[Row] = []
+        for nm in PAPER_PAIR:
+            if nm in names:
+                rows.append(Row(nm, "Table I", setup.base_params(nm), budget="-"))
+        for c, verdict in chosen:
+            rows.append(Row(c.controller, "tuned" if scaling(c.controller) else "default", c.params,
+                            c.kappa, c.rho, verdict))
+        rows += yours
+        ev = evaluate(setup, rows)
+        table = table_rows(ev)
 
-    # Files: the large ones first, the README last.
-    cand_cols = ["controller", "kappa", "rho", "status", "within_budget", "objective"] + [
-        f"{k}_{i + 1}" for k in ("rmse_ss", "peak_torque", "chattering_ss") for i in range(setup.arm.dof)]
-    _write_csv(out / "tuning.csv", cand_cols, [
-        {"controller": c.controller, "kappa": c.kappa, "rho": c.rho, "status": c.status,
-         "within_budget": c.within_budget, "objective": c.objective,
-         **{f"{k}_{i + 1}": float(getattr(c, k)[i]) for k in ("rmse_ss", "peak_torque", "chattering_ss")
-            for i in range(setup.arm.dof)}}
-        for c in cands])
-    _write_csv(out / "compare.csv", TABLE_COLUMNS, table)
-    # Every evaluated row's per-step log (the columns of `run`'s CSVs).
-    (out / LOGS).mkdir(exist_ok=True)
-    for e in ev:
-        io.atomic_write_csv(out / LOGS / f"{log_stem(e.row)}.csv", e.episode.columns, e.episode.data)
-    io.atomic_write_text(out / "config.toml", _config_text(config, setup, rows, budget))
-    from .figures import save_figure
+        # Files: the large ones first, the README last.
+        cand_cols = ["controller", "kappa", "rho", "status", "within_budget", "objective"] + [
+            f"{k}_{i + 1}" for k in ("rmse_ss", "peak_torque", "chattering_ss") for i in range(setup.arm.dof)]
+        _write_csv(out / "tuning.csv", cand_cols, [
+            {"controller": c.controller, "kappa": c.kappa, "rho": c.rho, "status": c.status,
+             "within_budget": c.within_budget, "objective": c.objective,
+             **{f"{k}_{i + 1}": float(getattr(c, k)[i]) for k in ("rmse_ss", "peak_torque", "chattering_ss")
+                for i in range(setup.arm.dof)}}
+            for c in cands])
+        _write_csv(out / "compare.csv", TABLE_COLUMNS, table)
+        # Every evaluated row's per-step log (the columns of `run`'s CSVs).
+        (out / LOGS).mkdir(exist_ok=True)
+        for e in ev:
+            io.atomic_write_csv(out / LOGS / f"{log_stem(e.row)}.csv", e.episode.columns, e.episode.data)
+        io.atomic_write_text(out / "config.toml", _config_text(config, setup, rows, budget))
+        from .figures import save_figure
 
-    save_figure(fig_errors(ev), out / "fig_errors.png")
-    save_figure(fig_torques(ev), out / "fig_torques.png")
-    sw = None
-    stab: list[dict[str, Any]] = []
-    if sweep is not None:
-        sw = run_sweep_rows(sweep, rows, setup, samples)
-        stab = sweep_table(sw, rows)
-        n = setup.arm.dof
-        run_cols = ["sample", "controller", "gains", "status", "t_end"] + [
-            f"{k}_{i + 1}" for k in SWEEP_METRICS for i in range(n)]
-        by_label = {r.label: r for r in rows}
-        _write_csv(out / "sweep_runs.csv", run_cols, [
-            {"sample": int(sw["sample"][j]), "controller": by_label[lb].controller, "gains": by_label[lb].gains,
-             "status": sw["status"][j], "t_end": float(sw["t_end"][j]),
-             **{f"{k}_{i + 1}": float(sw["metrics"][k][j, i]) for k in SWEEP_METRICS for i in range(n)}}
-            for j, lb in enumerate(sw["label"])])
-        _write_csv(out / "sweep_table.csv", list(stab[0].keys()), stab)
-        save_figure(fig_sweep_box(sw, rows), out / "fig_sweep_box.png")
-    io.atomic_write_text(out / "README.md", readme(str(config), setup, table, budget, chosen, sw, stab, command))
-    return CompareResult(out, rows, cands, budget, ev, table, stab)
+        save_figure(fig_errors(ev), out / "fig_errors.png")
+        save_figure(fig_torques(ev), out / "fig_torques.png")
+        sw = None
+        stab: list[dict[str, Any]] = []
+        if sweep is not None:
+            sw = run_sweep_rows(sweep, rows, setup, samples)
+            stab = sweep_table(sw, rows)
+            n = setup.arm.dof
+            run_cols = ["sample", "controller", "gains", "status", "t_end"] + [
+                f"{k}_{i + 1}" for k in SWEEP_METRICS for i in range(n)]
+            by_label = {r.label: r for r in rows}
+            _write_csv(out / "sweep_runs.csv", run_cols, [
+                {"sample": int(sw["sample"][j]), "controller": by_label[lb].controller, "gains": by_label[lb].gains,
+                 "status": sw["status"][j], "t_end": float(sw["t_end"][j]),
+                 **{f"{k}_{i + 1}": float(sw["metrics"][k][j, i]) for k in SWEEP_METRICS for i in range(n)}}
+                for j, lb in enumerate(sw["label"])])
+            _write_csv(out / "sweep_table.csv", list(stab[0].keys()), stab)
+            save_figure(fig_sweep_box(sw, rows), out / "fig_sweep_box.png")
+        io.atomic_write_text(out / "README.md", readme(str(config), setup, table, budget, chosen, sw, stab, command))
+    return CompareResult(final, rows, cands, budget, ev, table, stab)
 
 
 def _config_text(config: str | Path, setup: Setup, rows: Sequence[Row], budget: dict[str, np.ndarray]) -> str:

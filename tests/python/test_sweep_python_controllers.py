@@ -138,3 +138,26 @@ def test_compare_runs_a_python_controller_on_the_plant_and_the_sweep(tmp_path):
     with pytest.raises(ValueError, match="taken"):
         compare(exp, tmp_path / "x", names=["ctc"], controllers={"ctc": NumpyCtc(arm, **GAINS)})
     assert not (tmp_path / "x").exists()
+
+
+def test_a_compare_that_fails_part_way_leaves_the_previous_results(tmp_path, monkeypatch):
+    """`compare --overwrite` writes into a staging folder swapped in whole at
+    the end: a run that fails after some of its files are written leaves the
+    previous run's files as they were and no staging folder."""
+    from prescribed import compare as cmp
+
+    exp = tmp_path / "exp.toml"
+    exp.write_text((CONFIGS_DIR / "paper.toml").read_text().replace("duration = 20.0", "duration = 1.0")
+                   .replace("transient = 2.0", "transient = 0.5"))
+    out = tmp_path / "cmp"
+    cmp.compare(exp, out, names=["ctc"])
+    before = {p.relative_to(out): p.read_bytes() for p in out.rglob("*") if p.is_file()}
+
+    def boom(*a, **k):
+        raise RuntimeError("killed while writing")
+
+    monkeypatch.setattr(cmp, "fig_errors", boom)  # after the CSVs and logs are written
+    with pytest.raises(RuntimeError, match="killed while writing"):
+        cmp.compare(exp, out, names=["ctc"], overwrite=True)
+    assert {p.relative_to(out): p.read_bytes() for p in out.rglob("*") if p.is_file()} == before
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []

@@ -156,3 +156,22 @@ def test_none_within_budget_takes_the_one_closest_to_it() -> None:
     lost = _cand("ctc", 2.0, ["exit"] + ["ok"] * 3, [1.0] * 4, [100.0] * 4, [-1] * 4)
     c, verdict = choose([first, lost, closer], "ctc", 2000.0, 0.9, PSI_INF)
     assert (c, verdict) == (closer, "NOT met (least over budget)")
+
+
+def test_a_training_run_that_fails_part_way_leaves_the_previous_results(tmp_path: Path, monkeypatch) -> None:
+    from prescribed.sweep import tuning
+
+    f = tmp_path / "train.toml"
+    f.write_text(_sweep(TUNING, controllers='["ctc"]'))
+    out = tmp_path / "out"
+    tune(f, out, progress=False)
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+
+    def boom(*a, **k):
+        raise RuntimeError("killed while writing")
+
+    monkeypatch.setattr(tuning, "sensitivity_rows", boom)
+    with pytest.raises(RuntimeError, match="killed while writing"):
+        tune(f, out, overwrite=True, progress=False)
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []  # no staging left

@@ -33,7 +33,8 @@ budget, the one closest to it: the most runs within budget that also track
 least over the budget. A controller without a scaling rule runs its
 reference gains and is reported as not tuned, with whether it met the budget.
 
-Writes, each atomically: ``tuning.csv`` (every candidate's training
+Writes into a staging folder swapped in whole at the end
+(:func:`prescribed.io.staged_output_dir`): ``tuning.csv`` (every candidate's training
 figures), ``tuned.toml`` (each controller's chosen gains as the
 ``[params.CONTROLLER]`` tables an evaluation sweep states, and the rule's
 verdicts), ``sensitivity.csv`` (the choice under half and twice the TV
@@ -266,14 +267,23 @@ def tune(sweep: str | Path, out: Optional[str | Path] = None, names: Optional[Se
         if nm not in cfg.controllers:
             raise TuningError(f"{nm!r} is not a controller of {display_path(path)} ({', '.join(cfg.controllers)})")
     t = cfg.tuning
-    outp = rio.prepare_output_dir(out, overwrite=overwrite) if out is not None else None
-    cands = training_runs(cfg, names, float(t["seconds"]), progress=progress)
-    psi_inf = np.broadcast_to(envelope_psi_inf(cfg.experiment), (cfg.n,)).astype(float)
-    chosen = {nm: choose(cands, nm, float(t["chattering_ss"]), float(t["budget_fraction"]), psi_inf)
-              for nm in names}
-    res = Tuning(cfg, cands, chosen, psi_inf, outp)
-    if outp is not None:
+
+    def run() -> Tuning:
+        cands = training_runs(cfg, names, float(t["seconds"]), progress=progress)
+        psi_inf = np.broadcast_to(envelope_psi_inf(cfg.experiment), (cfg.n,)).astype(float)
+        chosen = {nm: choose(cands, nm, float(t["chattering_ss"]), float(t["budget_fraction"]), psi_inf)
+                  for nm in names}
+        return Tuning(cfg, cands, chosen, psi_inf)
+
+    if out is None:
+        return run()
+    # Written into a hidden staging folder and swapped in whole at the end: a
+    # run that fails part-way leaves the previous results as they were.
+    with rio.staged_output_dir(out, overwrite=overwrite) as stage:
+        res = run()
+        res.out = stage
         write(res, command or f"python -m prescribed tune {sweep} --out {out}")
+    res.out = Path(out)
     return res
 
 
