@@ -254,3 +254,17 @@ def test_the_sweep_command_writes_the_comparison_it_links(tmp_path):
     assert p.returncode == 0, p.stderr
     text = (out / "comparison.md").read_text()
     assert "PP-ITSMC" in text and "ITSMC" in text
+
+
+def test_a_refused_design_is_counted_apart_from_the_exits() -> None:
+    from prescribed.sweep.outcomes import exits_text, outcomes
+
+    status = np.array(["ok", "envelope_exit", "design_refused", "design_refused", "ok"])
+    d = {"status": status, "envelope_held": np.array([1, 0, 0, 0, 0])}
+    o = outcomes(d, np.ones(5, dtype=bool))
+    assert (o["held"], o["exits"], o["refused"], o["not_back"]) == (1, 1, 2, 1)
+    assert o["held"] + o["widened_back"] + o["not_back"] + o["exits"] + o["refused"] == o["n"]
+    assert exits_text(o) == "1 (+2 design refused)"
+    assert exits_text(outcomes(d, np.array([1, 1, 0, 0, 1], dtype=bool))) == "1"
+    # Neither counts as kept or back: both are in the rows the criterion counts against.
+    assert o["bad_mask"].tolist() == [False, True, True, True, True]

@@ -31,7 +31,7 @@ from .config import SweepConfig, load_sweep_config
 from .paths import ABLATION_KEY, NO_ABLATION, SAMPLED_TABLES, ablations
 from .sampling import draw_sample
 from .schema import CONTROLLER_LABELS
-from .outcomes import LIMIT, back_text as _back, outcomes as _outcomes
+from .outcomes import LIMIT, back_text as _back, exits_text, outcomes as _outcomes
 from .summary import read_summary
 
 __all__ = ["comparison_markdown", "write_comparison", "LIMIT", "MAX_LEVELS"]
@@ -149,7 +149,7 @@ def _feasibility_lines(d: dict[str, np.ndarray], cfg: SweepConfig, need: np.ndar
              "|---|---:|---|---|---:|---:|"]
     for name, o in [("infeasible", o_in), ("feasible", o_ok)]:
         lines.append(f"| {name} | {o['n']} | {_frac(o['held'], o['n']) if o['n'] else '–'} | {_back(o)} | "
-                     f"{o['not_back']} | {o['exits']} |")
+                     f"{o['not_back']} | {exits_text(o)} |")
     return lines
 
 
@@ -175,11 +175,11 @@ def _key_lines(d: dict[str, np.ndarray], cfg: SweepConfig | None, need: np.ndarr
             o = _outcomes(d, sel)
             inf = "–"
             if infeasible is not None:
-                bad = o["not_back"] + o["exits"]
+                bad = o["not_back"] + o["exits"] + o["refused"]
                 inf = f"{int((sel & infeasible & o['bad_mask']).sum())} of {bad}"
             change = _value(ablation, float(code), cfg) if ablation is not None else "defaults"
             lines.append(f"| {_value(col, float(w), cfg)} | {change} | {o['n']} | {_frac(o['held'], o['n'])} | "
-                         f"{_back(o)} | {o['not_back']} | {o['exits']} | {inf} |")
+                         f"{_back(o)} | {o['not_back']} | {exits_text(o)} | {inf} |")
     return lines
 
 
@@ -232,7 +232,7 @@ def _ablation_lines(d: dict[str, np.ndarray], cfg: SweepConfig | None, need: np.
         pr = _pairs(d, cfg, sel, base, col) if v != none else None
         vs = f"{pr[0]} / {pr[1]}" if pr is not None else "–"
         lines.append(f"| {_value(col, float(v), cfg)} | {o['n']} | {_frac(o['held'], o['n'])} | "
-                     f"{o['widened_back']} | {o['not_back']} | {o['exits']} | {inf} | {vs} | "
+                     f"{o['widened_back']} | {o['not_back']} | {exits_text(o)} | {inf} | {vs} | "
                      f"{_med(d['rmse_ss_worst'][sel])} | {_med(d['chattering_ss_total'][sel])} | "
                      f"{_med(d['peak_torque_max'][sel])} |")
     return lines
@@ -266,7 +266,7 @@ def comparison_markdown(folder: Path, cfg: SweepConfig | None = None) -> str:
         pk = d["peak_torque_max"][sel]
         otherwise = f"{o['not_back']} ({o['left_widened']} left psi + W)" if o["left_widened"] else f"{o['not_back']}"
         lines.append(f"| {CONTROLLER_LABELS.get(c, c)} | {o['n']} | {_frac(o['held'], o['n'])} | {back} | "
-                     f"{otherwise} | {o['exits']} | {_med(d['rmse_ss_worst'][sel])} | "
+                     f"{otherwise} | {exits_text(o)} | {_med(d['rmse_ss_worst'][sel])} | "
                      f"{_med(d['chattering_ss_total'][sel])} | {_med(pk)} / {np.nanmax(pk):.3g} |")
     lim = _limited(d)
     if LIMIT in d and lim.any() and not lim.all():

@@ -13,7 +13,9 @@ from ``summary.csv``'s columns: the one rule behind the comparison tables
   stated return time (``widen_bound_max``);
 - *outside psi otherwise*: the true error left psi + W, was not back by the
   end, or left psi without widening;
-- *exits*: ended early (never counted as kept or back).
+- *exits*: ended early (never counted as kept or back); a run whose design
+  the experiment's schema refused (``design_refused``) never started and is
+  counted apart (:func:`exits_text`).
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["outcomes", "back_text", "LIMIT"]
+__all__ = ["outcomes", "back_text", "exits_text", "LIMIT"]
 
 #: The summary column of the true loop's torque limit.
 LIMIT = "loop.torque_limit"
@@ -36,9 +38,11 @@ def outcomes(d: dict[str, np.ndarray], sel: np.ndarray) -> dict[str, Any]:
     were back within the stated return time (``widen_bound``); outside psi
     otherwise (the true error left psi + W, not back by the end, or never
     widened), and of those how many left psi + W; exits (a run that ended
-    early never counts as kept)."""
+    early never counts as kept); refused (its design was refused: it never
+    ran, and never counts as kept)."""
     held = d["envelope_held"][sel].astype(bool)
     ok = d["status"][sel] == "ok"
+    refused = d["status"][sel] == "design_refused"
     nan = np.full(int(sel.sum()), np.nan)
     ret = d["true_return_max"][sel] if "true_return_max" in d else nan
     bound = d["widen_bound_max"][sel] if "widen_bound_max" in d else nan
@@ -55,7 +59,9 @@ def outcomes(d: dict[str, np.ndarray], sel: np.ndarray) -> dict[str, Any]:
         "return_max": float(np.max(ret[widened])) if widened.any() else float("nan"),
         "not_back": int((ok & ~held & ~widened).sum()),
         "left_widened": int((ok & ~held & (peak > 0) & ~inside_w).sum()),
-        "exits": int((~ok).sum()),
+        # Ended early after starting; a design the schema refused never started.
+        "exits": int((~ok & ~refused).sum()),
+        "refused": int(refused.sum()),
         # Over every row: the rows of sel neither kept nor back (outside otherwise, or exits).
         "bad_mask": bad,
     }
@@ -66,3 +72,9 @@ def back_text(o: dict[str, Any]) -> str:
     if not o["widened_back"]:
         return "0"
     return f"{o['widened_back']} ({o['within_bound']} within the stated time; max {o['return_max']:.3g} s)"
+
+
+def exits_text(o: dict[str, Any]) -> str:
+    """The *exits* cell of a table row of :func:`outcomes`: the runs that
+    ended early, and apart from them the runs whose design was refused."""
+    return f"{o['exits']} (+{o['refused']} design refused)" if o["refused"] else str(o["exits"])
