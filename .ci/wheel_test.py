@@ -41,6 +41,8 @@ def check_wheel(wheel: str) -> None:
         "prescribed/configs/sweep_paper.toml",
         "prescribed/configs/sweep_harsh.toml",
         "prescribed/configs/sweep_plant_limits.toml",
+        "prescribed/configs/train_harsh.toml",
+        "prescribed/configs/eval_harsh_all.toml",
     ]
     missing = [n for n in need if n not in names]
     if missing:
@@ -93,6 +95,10 @@ def commands() -> None:
         run(["compare", "paper", "--out", f"{tmp}/compare", "--controllers", "itsmc", "ctc"])
         if not (Path(tmp) / "compare" / "README.md").is_file():
             fail("compare wrote no README.md")
+        # tuning on a shipped training sweep's first sample, one controller
+        run(["tune", "train_harsh", "--out", f"{tmp}/tune", "--samples", "1", "--controllers", "ctc"])
+        if not (Path(tmp) / "tune" / "tuned.toml").is_file():
+            fail("tune wrote no tuned.toml")
         p = run(["controllers"])
         if "pp_itsmc" not in p.stdout:
             fail(f"controllers listed: {p.stdout}")
