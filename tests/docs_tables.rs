@@ -18,7 +18,8 @@
 use std::path::Path;
 
 use prescribed::control::implicit_sta::{
-    estimated_spectral_radius, implicit_loop_matrix, implicit_surface_loop_matrix,
+    estimated_spectral_radius, horizon_limit_matrix, implicit_loop_matrix,
+    implicit_surface_loop_matrix, implicit_surface_loop_matrix_horizon,
     implicit_surface_spectral_radius_delayed,
 };
 use prescribed::control::params::PpItsmcParams;
@@ -727,6 +728,70 @@ fn implicit_the_derivation() {
             );
         }
     }
+}
+
+/// (I15): the horizon's limit loop and the surface loop with the told delay
+/// apart from the true one.
+#[test]
+fn implicit_the_horizon() {
+    let sec = section(IMPLICIT, "## Derivation");
+    let p = prose(&sec);
+    // The limit loop, told d = 2.
+    let t = table(&sec, "| N | b | d′ = 0 |");
+    for row in &t[1..] {
+        let n = parse(&row[0]).0;
+        let b = parse(&row[1]).0;
+        for (d_true, cell) in row[2..].iter().enumerate() {
+            let r = matrix_spectral_radius(&horizon_limit_matrix(n, b, 2, d_true));
+            if cell == "0 (λ³ = 0)" {
+                // The telescoped equation N l^3 - (N - 1) l^2 - (1 - b) = 0 is
+                // l^3 = 0 for N = 1, b = 1: a triple root at 0, which the
+                // eigenvalue solver finds only to about eps^(1/3).
+                assert!(n == 1.0 && b == 1.0 && d_true == 2 && r < 1e-3, "{r}");
+                continue;
+            }
+            rounds(cell, r, &format!("(I15) limit N {n} b {b} d' {d_true}"));
+        }
+    }
+    // The surface loop, told 2 ms and predicted by fix 6.
+    let t = table(&sec, "| b | true delay | law |");
+    let phis: Vec<f64> = t[0][3..].iter().map(|c| header_value(c)).collect();
+    for row in &t[1..] {
+        let b = parse(&row[0]).0;
+        let d: usize = row[1].strip_suffix(" ms").unwrap().parse().unwrap();
+        let sl = surface(b, 2, true);
+        for (cell, &phi) in row[3..].iter().zip(&phis) {
+            let r = match row[2].as_str() {
+                "explicit" => matrix_spectral_radius(&sl.matrix_at_delay(phi, d)),
+                "implicit" => {
+                    matrix_spectral_radius(&implicit_surface_loop_matrix_horizon(&sl, phi, 1.0, d))
+                }
+                "implicit, N = 3" => {
+                    matrix_spectral_radius(&implicit_surface_loop_matrix_horizon(&sl, phi, 3.0, d))
+                }
+                s => panic!("law {s:?}"),
+            };
+            rounds(cell, r, &format!("(I15) b {b} d {d} {} phi {phi}", row[2]));
+        }
+    }
+    // The prose: the explicit law at its cap.
+    let exp40 =
+        |b: f64, d: usize| matrix_spectral_radius(&surface(b, 2, true).matrix_at_delay(40.0, d));
+    assert!(
+        p.contains("The explicit law at its cap (φ = 40) is stable on the model from 0 to 2 ms")
+    );
+    for d in 0..=2 {
+        assert!(exp40(1.0, d) < 1.0, "d {d}");
+    }
+    check_after(&p, "but not with 3 ms (", exp40(1.0, 3));
+    assert!(exp40(2.0, 0) < 1.0);
+    check_after(&p, "only without delay (", exp40(2.0, 1));
+    // The stability grid itself is asserted in tests/implicit_horizon.rs
+    // (a_horizon_of_d_plus_one_keeps_a_bounded_delay_stable).
+    assert!(
+        p.contains("(a grid of 19 gains and\n61 values of φ)")
+            || p.contains("(a grid of 19 gains and 61 values of φ)")
+    );
 }
 
 // ---------------------------------------------------------------- the checker itself

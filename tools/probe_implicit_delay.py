@@ -5,7 +5,9 @@ import prescribed as pp
 base = tomllib.loads(Path("py/prescribed/configs/paper.toml").read_text())
 out = {}
 for delay in (0, 1, 2):
-    for form, extra in (("explicit", {}), ("implicit", {"reaching_discretisation": "implicit", "phi_cap": 0.0})):
+    for form, extra in (("explicit", {}), ("implicit", {"reaching_discretisation": "implicit", "phi_cap": 0.0}),
+                        ("implicit, horizon 3", {"reaching_discretisation": "implicit", "phi_cap": 0.0,
+                                                 "implicit_horizon": 3.0})):
         exp = dict(base)
         exp["loop"] = {"delay_steps": delay, "noise_q": 1e-5, "noise_qd": 1e-4, "torque_limit": 300.0}
         exp["design"] = {"delay_steps": 2, "noise_q": 1e-5, "noise_qd": 1e-4, "torque_limit": 200.0, "plant_gain_min": 0.28}

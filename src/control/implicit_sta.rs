@@ -115,20 +115,56 @@ pub fn implicit_step_estimated(
     gains: &[f64; 4],
     w_hat: f64,
 ) -> ImplicitStep {
+    implicit_step_horizon(s, z, h, h, gains, w_hat)
+}
+
+/// The implicit step over a horizon `big_h >= h` (I15): the law is taken at
+/// the end of the horizon, `s(t + H) = s_k - H u_k + H w_hat` with the
+/// output held over it, and the integral is advanced by the period `h` the
+/// output is actually held for:
+///
+/// ```text
+/// (y, sigma) = solve_inclusion(s_k + H w_hat - H z_k, 1 + H a2 + H^2 a4, H a1, H^2 a3)
+/// u_k        = a1 [y]^(1/2) + a2 y + z_k + H (a3 sigma + a4 y)   (= (s_k + H w_hat - y) / H)
+/// z_{k+1}    = z_k + h (a3 sigma + a4 y)
+/// ```
+///
+/// `H = h` is [`implicit_step_estimated`], bit for bit. As phi -> inf the
+/// output tends to `u_k = s_k / H`: the loop's gain stays at or below
+/// `1 / H` whatever phi, which is what keeps a loop whose delay is only
+/// bounded stable (I15). `s_next` is `y`, the prediction at `t + H`.
+#[inline]
+pub fn implicit_step_horizon(
+    s: f64,
+    z: f64,
+    h: f64,
+    big_h: f64,
+    gains: &[f64; 4],
+    w_hat: f64,
+) -> ImplicitStep {
     let [a1, a2, a3, a4] = *gains;
-    let c = 1.0 + h * a2 + h * h * a4;
-    let q = h * h * a3;
-    let sp = s + h * w_hat;
-    let (y, sigma) = solve_inclusion(sp - h * z, c, h * a1, q);
-    // In the dead zone (y = 0, sigma = (sp - h z) / q) the increment is
-    // (sp - h z) / h exactly: z_{k+1} = sp / h, without the rounding of
-    // z + (sp - h z) / h (which could leave z at a denormal forever).
-    let z_next = if y == 0.0 && q > 0.0 {
-        sp / h
+    let c = 1.0 + big_h * a2 + big_h * big_h * a4;
+    let q = big_h * big_h * a3;
+    let sp = s + big_h * w_hat;
+    let (y, sigma) = solve_inclusion(sp - big_h * z, c, big_h * a1, q);
+    let dead = y == 0.0 && q > 0.0;
+    // In the dead zone (y = 0, sigma = (sp - H z) / q) the increment over
+    // the horizon is (sp - H z) / H exactly: z(t + H) = sp / H, without the
+    // rounding of z + (sp - H z) / H (which could leave z at a denormal
+    // forever).
+    let z_end = if dead {
+        sp / big_h
+    } else {
+        z + big_h * (a3 * sigma + a4 * y)
+    };
+    let z_next = if big_h == h {
+        z_end
+    } else if dead {
+        z + h * (sp - big_h * z) / (big_h * big_h)
     } else {
         z + h * (a3 * sigma + a4 * y)
     };
-    let u = a1 * sig_half(y) + a2 * y + z_next;
+    let u = a1 * sig_half(y) + a2 * y + z_end;
     ImplicitStep {
         u,
         s_next: y,
@@ -445,23 +481,48 @@ pub fn implicit_surface_loop_matrix(
 /// `y = (s - h zeta) / c`, `u_ar = (s - y) / h`, `zeta += h a4 y`, where `s`
 /// is the surface of what the controller sees (predicted or not).
 /// State `[p_k .. p_{k-d}, v_k .. v_{k-d}, zeta_k, a_{k-1} .. a_{k-d}, abar_k]`.
+/// [`implicit_surface_loop_matrix_horizon`] with horizon 1 and the true delay
+/// the told one.
 pub fn implicit_surface_loop_matrix_delayed(
     sl: &super::surface_loop::SurfaceLoop,
     phi: f64,
 ) -> DMatrix<f64> {
+    implicit_surface_loop_matrix_horizon(sl, phi, 1.0, sl.delay)
+}
+
+/// The sampled surface loop of [`implicit_surface_loop_matrix_delayed`] with
+/// the implicit law over the horizon `H = horizon h` (I15; `horizon >= 1`
+/// periods) on a loop whose measurement is `true_delay` periods old while
+/// the controller (its predictor, when `sl.predicted`) is designed for
+/// `sl.delay`. The linear law's rows:
+///
+/// ```text
+/// c = 1 + H a2 + H^2 a4,   y = (s - H zeta) / c,   u_ar = (s - y) / H,   zeta += h a4 y
+/// ```
+///
+/// `horizon = 1`, `true_delay = sl.delay` is
+/// [`implicit_surface_loop_matrix_delayed`]. State as
+/// `SurfaceLoop::matrix_with`.
+pub fn implicit_surface_loop_matrix_horizon(
+    sl: &super::surface_loop::SurfaceLoop,
+    phi: f64,
+    horizon: f64,
+    true_delay: usize,
+) -> DMatrix<f64> {
     let (a2, a4, h, _) = sl.gains(phi);
-    let c = 1.0 + h * a2 + h * h * a4;
+    let big_h = horizon * h;
+    let c = 1.0 + big_h * a2 + big_h * big_h * a4;
     let kp = sl.kp;
     // The implicit law's rows.
-    sl.matrix_with(phi, |rows| {
+    sl.matrix_with(phi, true_delay, |rows| {
         let n = rows.s.len();
         let mut y = vec![0.0; n];
         axpy(&mut y, 1.0 / c, rows.s);
-        axpy(&mut y, -h / c, rows.zeta);
+        axpy(&mut y, -big_h / c, rows.zeta);
         let mut u = vec![0.0; n];
         axpy(&mut u, -kp, rows.v_seen);
-        axpy(&mut u, -1.0 / h, rows.s);
-        axpy(&mut u, 1.0 / h, &y);
+        axpy(&mut u, -1.0 / big_h, rows.s);
+        axpy(&mut u, 1.0 / big_h, &y);
         (u, y)
     })
 }
@@ -475,8 +536,9 @@ pub fn implicit_surface_spectral_radius_delayed(
 }
 
 /// The intervals of phi in `[lo, hi]` where the sampled surface loop `sl`
-/// with the implicit law is stable (the spectral radius of
-/// [`implicit_surface_loop_matrix_delayed`] below 1), found as
+/// with the implicit law over `horizon` periods is stable (the spectral
+/// radius of [`implicit_surface_loop_matrix_horizon`], true delay the told
+/// one, below 1), found as
 /// [`super::surface_loop::SurfaceLoop::stable_phi`] finds the explicit
 /// law's ([`super::surface_loop::stable_intervals`]). Fix 1c's floor with
 /// the implicit law is the lower end of the first.
@@ -485,8 +547,44 @@ pub fn implicit_stable_phi(
     lo: f64,
     hi: f64,
     points: usize,
+    horizon: f64,
 ) -> Vec<(f64, f64)> {
     super::surface_loop::stable_intervals(lo, hi, points, |phi| {
-        implicit_surface_spectral_radius_delayed(sl, phi) < 1.0
+        super::sampled_data::matrix_spectral_radius(&implicit_surface_loop_matrix_horizon(
+            sl, phi, horizon, sl.delay,
+        )) < 1.0
     })
+}
+
+/// The phi -> inf limit of the reaching loop alone (I15): the ideal nominal
+/// predictor told `d`, the true delay `d_true`, horizon `n` periods, plant
+/// gain `b`: `x_k = (s_{k-d'} - sum_{j=1..d} x_{k-j}) / N`,
+/// `s_{k+1} = s_k - b x_k` with `x = h u`. State
+/// `[s_k .. s_{k-d'}, x_{k-1} .. x_{k-d}]`. Its characteristic equation is
+/// `(N + sum_{j=1..d} l^-j)(l - 1) + b l^-d' = 0` (tested at its eigenvalues).
+pub fn horizon_limit_matrix(n: f64, b: f64, d: usize, d_true: usize) -> DMatrix<f64> {
+    let ns = d_true + 1;
+    let dim = ns + d;
+    // x_k as a row over the state.
+    let mut x = vec![0.0; dim];
+    x[d_true] += 1.0 / n;
+    for j in 1..=d {
+        x[ns + j - 1] -= 1.0 / n;
+    }
+    let mut m = DMatrix::zeros(dim, dim);
+    for (k, xk) in x.iter().enumerate() {
+        m[(0, k)] = if k == 0 { 1.0 } else { 0.0 } - b * xk;
+    }
+    for i in 1..ns {
+        m[(i, i - 1)] = 1.0;
+    }
+    if d > 0 {
+        for (k, xk) in x.iter().enumerate() {
+            m[(ns, k)] = *xk;
+        }
+        for j in 1..d {
+            m[(ns + j, ns + j - 1)] = 1.0;
+        }
+    }
+    m
 }

@@ -81,7 +81,7 @@ use crate::performance::{ErrorTransform, PerformanceFunction, TransformedError};
 /// The named ablations: each changes one fix from its default
 /// (docs/pp_itsmc_robust.md; `results/sweeps/sweep_ablation`). Conditional
 /// integration is off by default, so its ablation switches it on.
-pub const ABLATIONS: [Ablation; 9] = [
+pub const ABLATIONS: [Ablation; 10] = [
     Ablation {
         name: "leakage_off",
         keys: "leakage = 0.0",
@@ -126,6 +126,11 @@ pub const ABLATIONS: [Ablation; 9] = [
         name: "implicit_no_cap",
         keys: "reaching_discretisation = \"implicit\"\nphi_cap = 0.0",
         doc: "the implicit reaching law (docs/implicit_sta.md) in place of forward Euler, with no phi cap (fix 1b off)",
+    },
+    Ablation {
+        name: "implicit_horizon_no_cap",
+        keys: "reaching_discretisation = \"implicit\"\nphi_cap = 0.0\nimplicit_horizon = 3.0",
+        doc: "the implicit reaching law over a horizon of 3 periods (docs/implicit_sta.md, I15: d + 1 for a design told 2 periods of delay), with no phi cap (fix 1b off)",
     },
 ];
 
@@ -524,7 +529,9 @@ impl Law for RobustLaw {
                     self.reaching.integrand(s, &g),
                 ),
                 ReachingDiscretisation::Implicit => {
-                    let (u, z_next) = self.reaching.implicit_output(s, &g, i_r, dt);
+                    let (u, z_next) =
+                        self.reaching
+                            .implicit_output(s, &g, i_r, dt, p.implicit_horizon);
                     (u, z_next, 0.0)
                 }
             };

@@ -41,6 +41,15 @@ controller_params! {
         /// the implicit integral is advanced within the call) ["explicit"].
         #[serde(skip_serializing_if = "ReachingDiscretisation::is_explicit")]
         reaching_discretisation: ReachingDiscretisation = ReachingDiscretisation::Explicit,
+        /// The implicit law's horizon, in control periods (>= 1): the law is
+        /// taken at the end of `H = implicit_horizon h` with the output held
+        /// over it (`docs/implicit_sta.md`, I15), so that its gain stays at
+        /// or below `1 / H` however large phi grows. 1 is the plain implicit
+        /// step (I3-I6); with a delay known only up to `d` periods and
+        /// predicted for `d`, I15's rule is `d + 1`. Only with
+        /// `reaching_discretisation = "implicit"` [1].
+        #[serde(skip_serializing_if = "is_one")]
+        implicit_horizon: f64 = 1.0,
         /// Fix 1a, leakage (sigma-modification) lambda of the adaptation, 1/s:
         /// `phi' = eta 1{|s| >= delta_s} - lambda (phi - phi0)` [0].
         leakage: f64 = 0.02,
@@ -105,6 +114,12 @@ controller_params! {
         /// leaves out; 0: none (the whole nominal acceleration is predicted).
         prediction_bandwidth: f64 = 10.0 => non_negative,
     }
+}
+
+/// Whether `x` is 1 (the default horizon, not written out, so that every
+/// file stays as it was).
+fn is_one(x: &f64) -> bool {
+    *x == 1.0
 }
 
 impl PpItsmcRobustParams {
@@ -250,6 +265,25 @@ impl LawParams for PpItsmcRobustParams {
         self.check_rules()?;
         if let Some(l) = self.torque_limit {
             rule::positive("torque_limit", l)?;
+        }
+        rule::finite("implicit_horizon", self.implicit_horizon)?;
+        if self.implicit_horizon < 1.0 {
+            return Err(Error::invalid(
+                "implicit_horizon",
+                self.implicit_horizon,
+                "must be >= 1 control period: the law cannot look less far ahead than the period \
+                 its output is held for (docs/implicit_sta.md, I15)",
+            ));
+        }
+        if self.implicit_horizon != 1.0
+            && self.reaching_discretisation != ReachingDiscretisation::Implicit
+        {
+            return Err(Error::invalid(
+                "implicit_horizon",
+                self.implicit_horizon,
+                "applies only with reaching_discretisation = \"implicit\" (the explicit law has \
+                 no horizon)",
+            ));
         }
         if self.reaching_discretisation == ReachingDiscretisation::Implicit {
             if self.anti_windup {

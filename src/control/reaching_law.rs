@@ -12,7 +12,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::implicit_sta::implicit_step;
+use super::implicit_sta::implicit_step_horizon;
 use super::{sgn, sig};
 use crate::error::{rule, Result};
 
@@ -138,13 +138,22 @@ impl AdaptiveSuperTwisting {
     }
 
     /// One implicit period (`docs/implicit_sta.md`, I3-I6) from `s`, the
-    /// gains `g`, the integral `z` this call starts from and the period
-    /// `h`: `(u_ar, z_{k+1})`. `h = 0` (the first call) gives the explicit
-    /// output and leaves the integral, the step's limit h -> 0 exactly.
+    /// gains `g`, the integral `z` this call starts from, the period `h`
+    /// and the horizon `horizon` (in periods, >= 1; 1 is I3-I6, more is
+    /// I15's horizon `H = horizon h`): `(u_ar, z_{k+1})`. `h = 0` (the first
+    /// call) gives the explicit output and leaves the integral, the step's
+    /// limit h -> 0 exactly.
     #[inline]
-    pub fn implicit_output(&self, s: f64, gains: &[f64; 4], z: f64, h: f64) -> (f64, f64) {
+    pub fn implicit_output(
+        &self,
+        s: f64,
+        gains: &[f64; 4],
+        z: f64,
+        h: f64,
+        horizon: f64,
+    ) -> (f64, f64) {
         if h > 0.0 {
-            let st = implicit_step(s, z, h, gains);
+            let st = implicit_step_horizon(s, z, h, horizon * h, gains, 0.0);
             (st.u, st.z_next)
         } else {
             (self.output(s, gains, z), z)
@@ -243,7 +252,7 @@ impl SurfaceStaJoint {
                 (reaching.output(s, &g, i_r), i_r, reaching.integrand(s, &g))
             }
             ReachingDiscretisation::Implicit => {
-                let (u_ar, z_next) = reaching.implicit_output(s, &g, i_r, dt);
+                let (u_ar, z_next) = reaching.implicit_output(s, &g, i_r, dt, 1.0);
                 (u_ar, z_next, 0.0)
             }
         };

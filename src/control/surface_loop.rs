@@ -55,9 +55,17 @@ impl SurfaceLoop {
     /// (positions, velocities, the reaching integral, the predictor's stored
     /// high-passed accelerations and its low-pass).
     pub fn matrix(&self, phi: f64) -> DMatrix<f64> {
+        self.matrix_at_delay(phi, self.delay)
+    }
+
+    /// [`Self::matrix`] on a loop whose measurement is `true_delay` periods
+    /// old while the controller is designed (and, when `predicted`, predicts)
+    /// for `self.delay`: what a delay that is only bounded does to the told
+    /// design (`docs/implicit_sta.md`, I15).
+    pub fn matrix_at_delay(&self, phi: f64, true_delay: usize) -> DMatrix<f64> {
         let (a2, _, _, kp) = self.gains(phi);
         // u = -Kp v - a2 s - zeta; zeta' = a4 s.
-        self.matrix_with(phi, |rows| {
+        self.matrix_with(phi, true_delay, |rows| {
             let mut u = vec![0.0; rows.s.len()];
             axpy(&mut u, -kp, rows.v_seen);
             axpy(&mut u, -a2, rows.s);
@@ -81,17 +89,25 @@ impl SurfaceLoop {
     /// returns `(u, x)`, the acceleration asked for and what the reaching
     /// integral takes in (`zeta' = a4 x`). The plant, the delay line and the
     /// predictor's rows are the same for every law.
+    /// The measurement is `true_delay` periods old while the controller is
+    /// designed for `self.delay` (its predictor, when `predicted`, adds the
+    /// last `self.delay` outputs): the told delay and the true one apart
+    /// (`docs/implicit_sta.md`, I15; [`Self::matrix`] has them equal).
+    /// State `[p_k .. p_{k-D}, v_k .. v_{k-D}, zeta_k, a_{k-1} .. a_{k-d},
+    /// abar_k]` with `D = max(d, true_delay)`.
     pub(crate) fn matrix_with(
         &self,
         phi: f64,
+        true_delay: usize,
         law: impl FnOnce(LawRows<'_>) -> (Vec<f64>, Vec<f64>),
     ) -> DMatrix<f64> {
         let d = self.delay;
+        let dm = d.max(true_delay);
         let (_, a4, h, kp) = self.gains(phi);
-        let n = 2 * (d + 1) + 1 + d + 1;
+        let n = 2 * (dm + 1) + 1 + d + 1;
         let ip = |j: usize| j;
-        let iv = |j: usize| d + 1 + j;
-        let iz = 2 * (d + 1);
+        let iv = |j: usize| dm + 1 + j;
+        let iz = 2 * (dm + 1);
         let ia = |j: usize| iz + j; // a_{k-j}, j = 1..d
         let ibar = n - 1;
         let unit = |k: usize| {
@@ -100,7 +116,7 @@ impl SurfaceLoop {
             r
         };
         // What the controller sees, as rows over the state.
-        let (mut p_seen, mut v_seen) = (unit(ip(d)), unit(iv(d)));
+        let (mut p_seen, mut v_seen) = (unit(ip(true_delay)), unit(iv(true_delay)));
         if self.predicted {
             for j in (1..=d).rev() {
                 axpy(&mut v_seen, h, &unit(ia(j)));
@@ -129,7 +145,7 @@ impl SurfaceLoop {
         axpy(&mut p_next, h, &v_next);
         set(iv(0), &v_next);
         set(ip(0), &p_next);
-        for j in 1..=d {
+        for j in 1..=dm {
             set(ip(j), &unit(ip(j - 1)));
             set(iv(j), &unit(iv(j - 1)));
         }

@@ -75,7 +75,7 @@ impl PhiBounds {
 /// phi0 raised to the lower edge of the stable band of the delay-free
 /// sampled surface loop for b_min at `design_period` (with the reaching
 /// law's discretisation: [`implicit_sta::implicit_stable_phi`] for the
-/// implicit one), searched between the
+/// implicit one, over its horizon), searched between the
 /// smallest phi0 and the delay-free fast loop's limit (times `phi_cap` when
 /// the cap is on); an `Err` naming `plant_gain_min` when no phi there is
 /// stable. A cap lowered by a delay below the floor wins at run time.
@@ -106,7 +106,7 @@ pub fn phi_floor(p: &PpItsmcRobustParams) -> Result<Vec<f64>> {
     let bands = if hi <= lo {
         Vec::new()
     } else if p.reaching_discretisation == ReachingDiscretisation::Implicit {
-        implicit_sta::implicit_stable_phi(&lp, lo, hi, 200)
+        implicit_sta::implicit_stable_phi(&lp, lo, hi, 200, p.implicit_horizon)
     } else {
         lp.stable_phi(lo, hi, 200)
     };
