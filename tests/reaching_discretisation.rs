@@ -16,7 +16,7 @@ use std::sync::Arc;
 use common::{assert_close, Sampler};
 use nalgebra::{DMatrix, DVector};
 use prescribed::config::ExperimentConfig;
-use prescribed::control::implicit_sta::{implicit_step, implicit_surface_loop_matrix};
+use prescribed::control::implicit_sta::{implicit_step_horizon, implicit_surface_loop_matrix};
 use prescribed::control::sampled_data::matrix_spectral_radius;
 use prescribed::control::surface_loop::{continuous_gain_limit, SurfaceLoop};
 use prescribed::control::{
@@ -141,7 +141,11 @@ fn the_default_is_the_explicit_law_bit_for_bit_and_is_not_written_out() {
 /// off the torque against the explicit controller's from the same state
 /// (`tau_imp - tau_exp = M^ (a_imp - a_exp)`, `a_imp - a_exp = -(u_imp -
 /// u_exp) / xi`), is `implicit_step`'s `u`.
-fn one_step_map_agrees(make: &dyn Fn(ReachingDiscretisation) -> Box<dyn Controller>, seed: u64) {
+fn one_step_map_agrees(
+    make: &dyn Fn(ReachingDiscretisation) -> Box<dyn Controller>,
+    seed: u64,
+    horizon: f64,
+) {
     let chain = arm();
     let reference = reference();
     let mut rng = Sampler::new(seed);
@@ -187,7 +191,7 @@ fn one_step_map_agrees(make: &dyn Fn(ReachingDiscretisation) -> Box<dyn Controll
             let g: [f64; 4] = ["alpha1", "alpha2", "alpha3", "alpha4"].map(|b| block(&*ci, b)[i]);
             // The period the controller measures, t - t_prev, to the bit.
             let dt = t - (t - h);
-            let step = implicit_step(s[i], i_r[i], dt, &g);
+            let step = implicit_step_horizon(s[i], i_r[i], dt, horizon * dt, &g, 0.0);
             let what = format!("state {k} joint {i} (phi {:.1})", phi[i]);
             assert_eq!(
                 named(&*ci, &format!("i_reach_{}", i + 1)),
@@ -213,6 +217,7 @@ fn the_wired_one_step_map_is_implicit_step() {
             Box::new(PpItsmc::new(arm(), p).unwrap())
         },
         71,
+        1.0,
     );
     one_step_map_agrees(
         &|d| {
@@ -225,6 +230,22 @@ fn the_wired_one_step_map_is_implicit_step() {
             Box::new(PpItsmcRobust::new(arm(), p).unwrap())
         },
         72,
+        1.0,
+    );
+    // Over I15's horizon: the wired map is implicit_step_horizon's.
+    one_step_map_agrees(
+        &|d| {
+            let p = PpItsmcRobustParams {
+                reaching_discretisation: d,
+                implicit_horizon: if d == IMPLICIT { 3.0 } else { 1.0 },
+                phi_cap: 0.0,
+                leakage: 0.0,
+                ..Default::default()
+            };
+            Box::new(PpItsmcRobust::new(arm(), p).unwrap())
+        },
+        73,
+        3.0,
     );
 }
 
@@ -487,6 +508,35 @@ fn bad_values_are_refused_naming_the_key() {
         "reaching_discretisation = \"implicit\"\nphi_cap = 0.0\ndelay_prediction = 2",
     )
     .unwrap();
+    // The horizon (I15): at least one period, finite, only with the implicit law.
+    for bad in ["0.5", "0.0", "-2.0", "nan", "inf"] {
+        let e = experiment(
+            "pp_itsmc_robust",
+            &format!("reaching_discretisation = \"implicit\"\nimplicit_horizon = {bad}"),
+        )
+        .unwrap_err();
+        assert!(e.contains("implicit_horizon"), "{bad}: {e}");
+    }
+    let e = experiment("pp_itsmc_robust", "implicit_horizon = 3.0").unwrap_err();
+    assert!(
+        e.contains("implicit_horizon") && e.contains("reaching_discretisation"),
+        "{e}"
+    );
+    experiment(
+        "pp_itsmc_robust",
+        "reaching_discretisation = \"implicit\"\nphi_cap = 0.0\nimplicit_horizon = 3.0\ndelay_prediction = 2",
+    )
+    .unwrap();
+    // The default horizon is not written out; another one is.
+    let write = |p: &PpItsmcRobustParams| toml::to_string(p).unwrap();
+    let default = PpItsmcRobustParams::default();
+    assert!(!write(&default).contains("implicit_horizon"));
+    let three = PpItsmcRobustParams {
+        reaching_discretisation: IMPLICIT,
+        implicit_horizon: 3.0,
+        ..PpItsmcRobustParams::default()
+    };
+    assert!(write(&three).contains("implicit_horizon = 3.0"));
 }
 
 /// The implicit controllers run the paper's case (uncertain plant, 20 s on

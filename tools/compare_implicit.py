@@ -49,7 +49,7 @@ VARIANTS = {
     "implicit": ("The implicit reaching law (no phi cap)",
                  "the declared ablation `implicit_no_cap`: `reaching_discretisation = \"implicit\"`, `phi_cap = 0`"),
     "horizon": ("The implicit reaching law over a 3-period horizon (no phi cap)",
-                "the declared ablation `implicit_no_cap` with `implicit_horizon = 3`, I15's rule d + 1 for the "
+                "the declared ablation `implicit_horizon_no_cap`: `implicit_no_cap` with `implicit_horizon = 3`, I15's rule d + 1 for the "
                 "design's 2 ms (docs/implicit_sta.md)"),
 }
 
@@ -153,7 +153,18 @@ def compare(name: str, exp_root: Path, imp_root: Path, variant: str = "implicit"
                 for k in np.flatnonzero(mask)]
 
     return {"sweep": name, "samples": int(len(e["sample"])), "cells": cells, "paired": True,
-            "lost": listed(he & ~hi_), "gained": listed(~he & hi_)}
+            "lost": listed(he & ~hi_), "gained": listed(~he & hi_), "exits": _exits(i)}
+
+
+def _exits(d: dict[str, np.ndarray]) -> dict[str, float] | None:
+    """When the variant's runs left the envelope: the end times of its
+    ``envelope_exit`` runs."""
+    t = np.asarray(d["t_end"], dtype=float)[np.asarray(d["status"]) == "envelope_exit"]
+    if not t.size:
+        return None
+    q = np.percentile(t, [0, 25, 50, 75, 100])
+    return {"n": int(t.size), "min": float(q[0]), "q25": float(q[1]), "median": float(q[2]),
+            "q75": float(q[3]), "max": float(q[4])}
 
 
 def _feasible(cfg: Any, d: dict[str, np.ndarray]) -> np.ndarray:
@@ -218,6 +229,10 @@ def markdown(results: list[dict[str, Any]], variant: str = "implicit") -> str:
                 f"{a['rmse_ss_median']:.3g} / {b['rmse_ss_median']:.3g} | "
                 f"{a['tv_per_s_median']:.3g} / {b['tv_per_s_median']:.3g} | "
                 f"{a['peak_torque_median']:.3g} / {b['peak_torque_median']:.3g} |")
+        ex = r.get("exits")
+        if ex:
+            lines += ["", f"Envelope exits of the `{variant}` form: {ex['n']} runs, at t = {ex['median']:.2f} s "
+                      f"(median; 25–75 %: {ex['q25']:.2f}–{ex['q75']:.2f} s; range {ex['min']:.2f}–{ex['max']:.2f} s)."]
         if not r["paired"]:
             lines += ["", "The explicit form's cells are those of the committed "
                       f"`results/sweeps/{r['sweep']}/comparison.md` (its feasible counts are not in that file: –); "
