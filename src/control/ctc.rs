@@ -66,6 +66,28 @@ crate::joint_state! {
     }
 }
 
+/// The PID of `ctc` and `ctc_aw`, joint by joint: `latest(i)` gives joint
+/// `i`'s integral and integrand of the latest call; the integral advanced by
+/// the integrand times dt, `a = q_d'' - Kd e' - Kp e - Ki integral` into
+/// `acc[i]`, then `next(i, integral, e)` (the next state stores them).
+#[inline]
+pub(crate) fn pid_into(
+    [kp, kd, ki]: [f64; 3],
+    x: &Inputs<'_>,
+    latest: impl Fn(usize) -> (f64, f64),
+    acc: &mut [f64],
+    mut next: impl FnMut(usize, f64, f64),
+) {
+    for i in 0..acc.len() {
+        let (integral, integrand) = latest(i);
+        let integral = integral + integrand * x.dt;
+        let e = x.q[i] - x.q_ref[i];
+        let de = x.qd[i] - x.qd_ref[i];
+        acc[i] = x.qdd_ref[i] - kd * de - kp * e - ki * integral;
+        next(i, integral, e);
+    }
+}
+
 /// Computed-torque PID with its state: the error integral per joint.
 pub type Ctc = Shell<CtcParams>;
 
@@ -93,20 +115,14 @@ impl Law for CtcParams {
         Ok(params)
     }
 
-    /// `a = q_d'' - Kd e' - Kp e - Ki integral(e)`.
+    /// `a = q_d'' - Kd e' - Kp e - Ki integral(e)` (`pid_into`).
     fn command(&self, x: &Inputs<'_>, b: Buffers<'_, Self>) -> Result<()> {
-        let (prev, next, acc) = (b.prev, b.next, b.acc);
+        let (prev, next) = (b.prev, b.next);
         let CtcParams { kp, kd, ki } = *self;
-        for i in 0..acc.len() {
-            let integral = prev[i].integral + prev[i].e_prev * x.dt;
-            let e = x.q[i] - x.q_ref[i];
-            let de = x.qd[i] - x.qd_ref[i];
-            acc[i] = x.qdd_ref[i] - kd * de - kp * e - ki * integral;
-            next[i] = CtcJoint {
-                integral,
-                e_prev: e,
-            };
-        }
+        let latest = |i: usize| (prev[i].integral, prev[i].e_prev);
+        pid_into([kp, kd, ki], x, latest, b.acc, |i, integral, e_prev| {
+            next[i] = CtcJoint { integral, e_prev }
+        });
         Ok(())
     }
 

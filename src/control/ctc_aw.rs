@@ -45,7 +45,7 @@
 use super::declared::{Tuning, PID_TUNING};
 use super::params::controller_params;
 
-use super::ctc::CtcParams;
+use super::ctc::{pid_into, CtcParams};
 use super::step::{Buffers, Inputs, Law, LawParams, Shell};
 use super::telling::Telling;
 use super::torque_limit::TorqueLimit;
@@ -196,21 +196,18 @@ impl Law for CtcAwLaw {
     }
 
     /// `a = q_d'' - Kd e' - Kp e - Ki z`, `z` advanced by the previous
-    /// call's integrand (`ctc`'s operations, in `ctc`'s order).
+    /// call's integrand (`ctc`'s PID, `ctc::pid_into`).
     fn command(&self, x: &Inputs<'_>, b: Buffers<'_, Self>) -> Result<()> {
-        let (prev, next, steps, acc) = (b.prev, b.next, b.steps, b.acc);
+        let (prev, next, steps) = (b.prev, b.next, b.steps);
         let CtcAwParams { kp, kd, ki, .. } = self.params;
-        for i in 0..acc.len() {
-            let integral = prev[i].integral + prev[i].integrand * x.dt;
-            let e = x.q[i] - x.q_ref[i];
-            let de = x.qd[i] - x.qd_ref[i];
-            acc[i] = x.qdd_ref[i] - kd * de - kp * e - ki * integral;
+        let latest = |i: usize| (prev[i].integral, prev[i].integrand);
+        pid_into([kp, kd, ki], x, latest, b.acc, |i, integral, integrand| {
             next[i] = CtcAwJoint {
                 integral,
-                integrand: e,
+                integrand,
             };
             steps[i] = 0.0;
-        }
+        });
         Ok(())
     }
 
