@@ -20,22 +20,18 @@ use crate::control::{AnyController, Controller, PpItsmc};
 /// Per-call scratch for the six inputs, so a call allocates nothing.
 #[derive(Clone, Default)]
 pub(crate) struct Inputs {
-    q: Vec<f64>,
-    qd: Vec<f64>,
-    q_ref: Vec<f64>,
-    qd_ref: Vec<f64>,
-    qdd_ref: Vec<f64>,
+    /// q, qd, q_ref, qd_ref, qdd_ref, as [`Inputs::read`] names them.
+    x: [Vec<f64>; 5],
     tau: Vec<f64>,
 }
 
 impl Inputs {
+    /// The inputs' names, in the order they are read and errors name them.
+    const NAMES: [&'static str; 5] = ["q", "qd", "q_ref", "qd_ref", "qdd_ref"];
+
     fn new(n: usize) -> Self {
         Inputs {
-            q: vec![0.0; n],
-            qd: vec![0.0; n],
-            q_ref: vec![0.0; n],
-            qd_ref: vec![0.0; n],
-            qdd_ref: vec![0.0; n],
+            x: std::array::from_fn(|_| vec![0.0; n]),
             tau: vec![0.0; n],
         }
     }
@@ -49,23 +45,16 @@ impl Inputs {
         qd_ref: &Bound<'_, PyAny>,
         qdd_ref: &Bound<'_, PyAny>,
     ) -> PyResult<()> {
-        read_into("q", q, &mut self.q)?;
-        read_into("qd", qd, &mut self.qd)?;
-        read_into("q_ref", q_ref, &mut self.q_ref)?;
-        read_into("qd_ref", qd_ref, &mut self.qd_ref)?;
-        read_into("qdd_ref", qdd_ref, &mut self.qdd_ref)
+        let given = [q, qd, q_ref, qd_ref, qdd_ref];
+        for ((name, obj), buf) in Self::NAMES.into_iter().zip(given).zip(&mut self.x) {
+            read_into(name, obj, buf)?;
+        }
+        Ok(())
     }
 
     fn step(&mut self, c: &mut dyn Controller, t: f64) -> crate::Result<()> {
-        c.torque_into(
-            t,
-            &self.q,
-            &self.qd,
-            &self.q_ref,
-            &self.qd_ref,
-            &self.qdd_ref,
-            &mut self.tau,
-        )
+        let [q, qd, q_ref, qd_ref, qdd_ref] = &self.x;
+        c.torque_into(t, q, qd, q_ref, qd_ref, qdd_ref, &mut self.tau)
     }
 }
 
