@@ -157,39 +157,24 @@ impl SerialChain {
     /// The project's default anthropomorphic RRR arm (an assumption: the
     /// paper's robot parameters are not published; see `models/arm3dof/README.md`).
     pub fn default_arm() -> Self {
-        let links = vec![
-            Link {
-                name: "link1".into(),
-                origin: [0.0, 0.0, 0.0],
-                rpy: [0.0; 3],
-                axis: [0.0, 0.0, 1.0],
-                mass: 20.0,
-                com: [0.0, 0.0, 0.225],
-                inertia: [0.3695, 0.3695, 0.064, 0.0, 0.0, 0.0],
-                ..Link::default()
-            },
-            Link {
-                name: "link2".into(),
-                origin: [0.0, 0.0, 0.45],
-                rpy: [0.0; 3],
-                axis: [0.0, -1.0, 0.0],
-                mass: 15.0,
-                com: [0.30, 0.0, 0.0],
-                inertia: [0.01875, 0.459375, 0.459375, 0.0, 0.0, 0.0],
-                ..Link::default()
-            },
-            Link {
-                name: "link3".into(),
-                origin: [0.60, 0.0, 0.0],
-                rpy: [0.0; 3],
-                axis: [0.0, -1.0, 0.0],
-                mass: 10.0,
-                com: [0.30, 0.0, 0.0],
-                inertia: [0.008, 0.304, 0.304, 0.0, 0.0, 0.0],
-                ..Link::default()
-            },
+        // name, joint origin, axis, mass, centre of mass, inertia [ixx, iyy, izz, ixy, ixz, iyz]
+        #[rustfmt::skip]
+        let table = [
+            ("link1", [0.0, 0.0, 0.0],  [0.0, 0.0, 1.0],  20.0, [0.0, 0.0, 0.225], [0.3695, 0.3695, 0.064, 0.0, 0.0, 0.0]),
+            ("link2", [0.0, 0.0, 0.45], [0.0, -1.0, 0.0], 15.0, [0.30, 0.0, 0.0],  [0.01875, 0.459375, 0.459375, 0.0, 0.0, 0.0]),
+            ("link3", [0.60, 0.0, 0.0], [0.0, -1.0, 0.0], 10.0, [0.30, 0.0, 0.0],  [0.008, 0.304, 0.304, 0.0, 0.0, 0.0]),
         ];
-        SerialChain::new("arm3dof", links, [0.0, 0.0, -9.81], [0.60, 0.0, 0.0])
+        let links = table.map(|(name, origin, axis, mass, com, inertia)| Link {
+            name: name.into(),
+            origin,
+            rpy: [0.0; 3],
+            axis,
+            mass,
+            com,
+            inertia,
+            ..Link::default()
+        });
+        SerialChain::new("arm3dof", links.into(), [0.0, 0.0, -9.81], [0.60, 0.0, 0.0])
             .expect("the built-in arm is valid")
     }
 
