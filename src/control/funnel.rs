@@ -41,7 +41,7 @@ use super::params::{controller_params, DeclaredRules};
 use super::declared::Tuning;
 
 use super::state::Stateless;
-use super::step::{Buffers, Inputs, Law, LawParams, Shell};
+use super::step::{enveloped, Buffers, Inputs, Law, LawParams, Shell};
 use crate::error::{Error, Result};
 use crate::model::SerialChain;
 use crate::performance::PerformanceFunction;
@@ -111,15 +111,10 @@ pub struct FunnelLaw {
     psi: Vec<PerformanceFunction>,
 }
 
+enveloped!(FunnelLaw);
+
 /// Funnel control of relative degree two (stateless).
 pub type Funnel = Shell<FunnelLaw>;
-
-impl Funnel {
-    /// The performance function psi of joint `i` (0-based).
-    pub fn performance(&self, i: usize) -> &PerformanceFunction {
-        &self.law().psi[i]
-    }
-}
 
 impl Law for FunnelLaw {
     const NAME: &'static str = "funnel";

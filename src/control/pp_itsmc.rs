@@ -20,7 +20,7 @@ use super::declared::{Tuning, SURFACE_STA_TUNING};
 use super::params::{GainCondition, PpItsmcParams};
 use super::reaching_law::{AdaptiveSuperTwisting, SurfaceStaJoint};
 use super::sliding_surface::IntegralTerminalSurface;
-use super::step::{Buffers, Inputs, Law, Shell, StepValues};
+use super::step::{enveloped, Buffers, Inputs, Law, Shell, StepValues};
 use crate::error::Result;
 use crate::model::SerialChain;
 use crate::performance::{ErrorTransform, PerformanceFunction, TransformedError};
@@ -71,15 +71,12 @@ pub struct PpItsmcLaw {
     psi: Vec<PerformanceFunction>,
 }
 
+enveloped!(PpItsmcLaw);
+
 /// PP-ITSMC with its state: surface and reaching-law integrals, phi per joint.
 pub type PpItsmc = Shell<PpItsmcLaw>;
 
 impl PpItsmc {
-    /// The performance function of joint `i` (0-based).
-    pub fn performance(&self, i: usize) -> &PerformanceFunction {
-        &self.law().psi[i]
-    }
-
     /// The error transformation.
     pub fn transform(&self) -> &ErrorTransform {
         &self.law().transform

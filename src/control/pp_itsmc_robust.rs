@@ -72,7 +72,7 @@ use super::saturation_compensator::{
     self as compensator, Anchor, Compensated, Compensator, Discretised,
 };
 use super::sliding_surface::IntegralTerminalSurface;
-use super::step::{Buffers, Inputs, Law, Shell, StepValues};
+use super::step::{enveloped, Buffers, Inputs, Law, Shell, StepValues};
 use crate::error::Result;
 use crate::model::SerialChain;
 use crate::performance::{ErrorTransform, PerformanceFunction, TransformedError};
@@ -312,6 +312,8 @@ pub struct RobustLaw {
     predictor: Option<Predictor>,
 }
 
+enveloped!(RobustLaw);
+
 /// The robust law's scratch.
 #[derive(Debug, Clone, Default)]
 pub struct RobustWork {
@@ -331,11 +333,6 @@ pub struct RobustWork {
 pub type PpItsmcRobust = Shell<RobustLaw>;
 
 impl PpItsmcRobust {
-    /// The performance function psi of joint `i` (0-based), unwidened.
-    pub fn performance(&self, i: usize) -> &PerformanceFunction {
-        &self.law().psi[i]
-    }
-
     /// The dead band of each joint (fix 2).
     pub fn dead_band(&self) -> &[f64] {
         self.law().dead_band.delta_s()

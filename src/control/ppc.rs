@@ -48,7 +48,7 @@ use super::declared::Tuning;
 
 use super::params::{controller_params, DeclaredRules};
 use super::state::Stateless;
-use super::step::{Buffers, Inputs, Law, LawParams, Shell};
+use super::step::{enveloped, Buffers, Inputs, Law, LawParams, Shell};
 use crate::error::{check_len, rule, Error, Result};
 use crate::model::SerialChain;
 use crate::performance::PerformanceFunction;
@@ -146,15 +146,12 @@ pub struct PpcLaw {
     rho2: Vec<PerformanceFunction>,
 }
 
+enveloped!(PpcLaw);
+
 /// Approximation-free prescribed-performance control (stateless).
 pub type Ppc = Shell<PpcLaw>;
 
 impl Ppc {
-    /// The position envelope psi of joint `i` (0-based).
-    pub fn performance(&self, i: usize) -> &PerformanceFunction {
-        &self.law().psi[i]
-    }
-
     /// The velocity envelope rho2 of joint `i` (0-based).
     pub fn velocity_envelope(&self, i: usize) -> &PerformanceFunction {
         &self.law().rho2[i]

@@ -34,6 +34,7 @@ use super::telling::Telling;
 use super::{elapsed, indexed_blocks, Controller, Registered, StepInputs};
 use crate::error::{check_finite, Error, Result};
 use crate::model::{SerialChain, Workspace};
+use crate::performance::PerformanceFunction;
 
 /// One call's inputs, as the shell hands them to the law: the checked
 /// [`StepInputs`] (`x.t`, `x.q`, ... through `Deref`) and the time since
@@ -259,6 +260,26 @@ impl<L: Law> Scratch<L> {
     }
 }
 
+/// A law with an envelope psi per joint (`pp_itsmc`, `pp_itsmc_robust`,
+/// `ppc`, `funnel`): its shell gives [`Shell::performance`].
+pub trait Enveloped: Law {
+    /// psi of each joint.
+    fn psi(&self) -> &[PerformanceFunction];
+}
+
+/// `enveloped!(XLaw);`: [`Enveloped`] for a law whose field `psi` holds
+/// psi per joint.
+macro_rules! enveloped {
+    ($law:ty) => {
+        impl $crate::control::step::Enveloped for $law {
+            fn psi(&self) -> &[$crate::performance::PerformanceFunction] {
+                &self.psi
+            }
+        }
+    };
+}
+pub(crate) use enveloped;
+
 /// A controller: a [`Law`] in the step shell.
 #[derive(Debug, Clone)]
 pub struct Shell<L: Law> {
@@ -272,6 +293,14 @@ pub struct Shell<L: Law> {
     next: Scratch<L>,
     out: Vec<f64>,
     ws: Workspace,
+}
+
+impl<L: Enveloped> Shell<L> {
+    /// The performance function psi of joint `i` (0-based);
+    /// `pp_itsmc_robust`'s unwidened, `ppc`'s of the position.
+    pub fn performance(&self, i: usize) -> &PerformanceFunction {
+        &self.law().psi()[i]
+    }
 }
 
 impl<L: Law> Shell<L> {
