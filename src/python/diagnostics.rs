@@ -184,13 +184,6 @@ fn surface_loop<'py>(
     let predicted = lp.predicted;
     let p = c.paper_params();
     let lo = p.phi0.iter().copied().fold(f64::INFINITY, f64::min);
-    rule::positive("plant_gain", plant_gain).param_err(py)?;
-    rule::finite("plant_gain", plant_gain).param_err(py)?;
-    if delay > 1000 {
-        return Err(input_error(format!(
-            "delay must be <= 1000 control periods, got {delay}"
-        )));
-    }
     let hi = match c.cap {
         Some((frac, x)) => frac * x / dt,
         None => sd::critical_x(p.alpha20, p.alpha40, delay) / dt,
