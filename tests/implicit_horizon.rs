@@ -373,3 +373,57 @@ fn the_limit_loops_characteristic_equation() {
         }
     }
 }
+
+/// The low-passed estimate (I16): `beta = 1` is (I13)'s raw estimate,
+/// `beta = 0` keeps the previous value, and in between it is the convex
+/// combination.
+#[test]
+fn the_filtered_estimate_is_the_low_pass_of_the_raw_one() {
+    use prescribed::control::implicit_sta::{disturbance_estimate, filtered_estimate};
+    let (s, s_prev, u_prev, h) = (0.31, 0.27, -4.0, 1e-3);
+    let raw = disturbance_estimate(s, s_prev, u_prev, h);
+    assert_eq!(filtered_estimate(7.0, s, s_prev, u_prev, h, 1.0), raw);
+    assert_eq!(filtered_estimate(7.0, s, s_prev, u_prev, h, 0.0), 7.0);
+    let beta = 1.0 - (-50.0f64 * h).exp();
+    let w = filtered_estimate(7.0, s, s_prev, u_prev, h, beta);
+    assert!((w - (7.0 + beta * (raw - 7.0))).abs() < 1e-12 * raw.abs().max(7.0));
+}
+
+/// On the nominal map with a constant disturbance, s' = -u + w held over
+/// each period, the horizon's law leaves the offset s* = H w of (I12), and
+/// with the low-passed estimate in its prediction (I16) the offset goes:
+/// s -> 0 and the integral z -> w.
+#[test]
+fn the_estimate_removes_the_horizons_offset() {
+    use prescribed::control::implicit_sta::filtered_estimate;
+    let law = table_i();
+    let (h, big_h, w) = (1e-3, 3e-3, 5.0);
+    let beta = 1.0 - (-50.0f64 * h).exp();
+    for estimate in [false, true] {
+        let (mut s, mut z, mut w_est) = (0.2, 0.0, 0.0);
+        let mut prev: Option<(f64, f64)> = None;
+        let phi = 20.0;
+        for _ in 0..20000 {
+            if estimate {
+                if let Some((sp, up)) = prev {
+                    w_est = filtered_estimate(w_est, s, sp, up, h, beta);
+                }
+            }
+            let st = implicit_step_horizon(s, z, h, big_h, &law.gains(phi), w_est);
+            prev = Some((s, st.u));
+            z = st.z_next;
+            s += h * (w - st.u);
+        }
+        if estimate {
+            assert!(s.abs() < 1e-9, "with the estimate: s = {s}");
+            assert!((z - w).abs() < 1e-6, "z = {z}");
+            assert!((w_est - w).abs() < 1e-6, "w_est = {w_est}");
+        } else {
+            assert!(
+                (s - big_h * w).abs() < 1e-9,
+                "without: s = {s}, H w = {}",
+                big_h * w
+            );
+        }
+    }
+}

@@ -142,7 +142,11 @@ fn the_robust_state_keeps_its_documented_layout() {
             push(format!("{name}[{j}]"), unit);
         }
     }
+    // The implicit law's disturbance estimate (I16), after the histories.
+    for (name, unit) in [("s_seen", "[s]"), ("u_reach", "[s]/s"), ("w_est", "[s]/s")] {
+        push(name.to_string(), unit);
+    }
     let names = registry::state_names_of("pp_itsmc_robust", n).unwrap();
     assert_eq!(names, expected);
-    assert_eq!(names.len(), 2 + 30 * n);
+    assert_eq!(names.len(), 2 + 33 * n);
 }

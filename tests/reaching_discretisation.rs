@@ -16,7 +16,9 @@ use std::sync::Arc;
 use common::{assert_close, Sampler};
 use nalgebra::{DMatrix, DVector};
 use prescribed::config::ExperimentConfig;
-use prescribed::control::implicit_sta::{implicit_step_horizon, implicit_surface_loop_matrix};
+use prescribed::control::implicit_sta::{
+    filtered_estimate, implicit_step_horizon, implicit_surface_loop_matrix,
+};
 use prescribed::control::sampled_data::matrix_spectral_radius;
 use prescribed::control::surface_loop::{continuous_gain_limit, SurfaceLoop};
 use prescribed::control::{
@@ -145,6 +147,7 @@ fn one_step_map_agrees(
     make: &dyn Fn(ReachingDiscretisation) -> Box<dyn Controller>,
     seed: u64,
     horizon: f64,
+    estimate_bandwidth: f64,
 ) {
     let chain = arm();
     let reference = reference();
@@ -169,7 +172,11 @@ fn one_step_map_agrees(
         let qd: Vec<f64> = (0..3).map(|i| r.qd[i] + rng.uniform(-0.3, 0.3)).collect();
         let mut ci = make(IMPLICIT);
         let mut ce = make(EXPLICIT);
-        let fields: [(&str, &[f64]); 6] = [
+        // The estimate's state (I16): the previous call's s and u_ar, and w.
+        let s_prev = rng.vec(3, -1.0, 1.0);
+        let u_prev = rng.vec(3, -30.0, 30.0);
+        let w_prev = rng.vec(3, -20.0, 20.0);
+        let mut fields: Vec<(&str, &[f64])> = vec![
             ("i_surface", &i_s),
             ("i_reach", &i_r),
             ("phi", &phi),
@@ -177,6 +184,13 @@ fn one_step_map_agrees(
             ("f_reach", &zero),
             ("phi_rate", &zero),
         ];
+        if estimate_bandwidth > 0.0 {
+            fields.extend([
+                ("s_seen", &s_prev[..]),
+                ("u_reach", &u_prev[..]),
+                ("w_est", &w_prev[..]),
+            ]);
+        }
         let st = state_with(&*ci, t - h, &fields);
         ci.set_state(&st).unwrap();
         ce.set_state(&st).unwrap();
@@ -191,7 +205,17 @@ fn one_step_map_agrees(
             let g: [f64; 4] = ["alpha1", "alpha2", "alpha3", "alpha4"].map(|b| block(&*ci, b)[i]);
             // The period the controller measures, t - t_prev, to the bit.
             let dt = t - (t - h);
-            let step = implicit_step_horizon(s[i], i_r[i], dt, horizon * dt, &g, 0.0);
+            let w = if estimate_bandwidth > 0.0 {
+                let beta = 1.0 - (-estimate_bandwidth * dt).exp();
+                filtered_estimate(w_prev[i], s[i], s_prev[i], u_prev[i], dt, beta)
+            } else {
+                0.0
+            };
+            let step = implicit_step_horizon(s[i], i_r[i], dt, horizon * dt, &g, w);
+            if estimate_bandwidth > 0.0 {
+                assert_eq!(named(&*ci, &format!("w_est_{}", i + 1)), w);
+                assert_eq!(named(&*ci, &format!("s_seen_{}", i + 1)), s[i]);
+            }
             let what = format!("state {k} joint {i} (phi {:.1})", phi[i]);
             assert_eq!(
                 named(&*ci, &format!("i_reach_{}", i + 1)),
@@ -218,6 +242,7 @@ fn the_wired_one_step_map_is_implicit_step() {
         },
         71,
         1.0,
+        0.0,
     );
     one_step_map_agrees(
         &|d| {
@@ -231,6 +256,7 @@ fn the_wired_one_step_map_is_implicit_step() {
         },
         72,
         1.0,
+        0.0,
     );
     // Over I15's horizon: the wired map is implicit_step_horizon's.
     one_step_map_agrees(
@@ -246,6 +272,25 @@ fn the_wired_one_step_map_is_implicit_step() {
         },
         73,
         3.0,
+        0.0,
+    );
+    // With I16's low-passed disturbance estimate in the prediction.
+    one_step_map_agrees(
+        &|d| {
+            let imp = d == IMPLICIT;
+            let p = PpItsmcRobustParams {
+                reaching_discretisation: d,
+                implicit_horizon: if imp { 3.0 } else { 1.0 },
+                estimate_bandwidth: if imp { 50.0 } else { 0.0 },
+                phi_cap: 0.0,
+                leakage: 0.0,
+                ..Default::default()
+            };
+            Box::new(PpItsmcRobust::new(arm(), p).unwrap())
+        },
+        74,
+        3.0,
+        50.0,
     );
 }
 
@@ -527,6 +572,20 @@ fn bad_values_are_refused_naming_the_key() {
         "reaching_discretisation = \"implicit\"\nphi_cap = 0.0\nimplicit_horizon = 3.0\ndelay_prediction = 2",
     )
     .unwrap();
+    // The estimate's bandwidth: finite, >= 0, only with the implicit law.
+    for bad in ["-1.0", "nan", "inf"] {
+        let e = experiment(
+            "pp_itsmc_robust",
+            &format!("reaching_discretisation = \"implicit\"\nestimate_bandwidth = {bad}"),
+        )
+        .unwrap_err();
+        assert!(e.contains("estimate_bandwidth"), "{bad}: {e}");
+    }
+    let e = experiment("pp_itsmc_robust", "estimate_bandwidth = 50.0").unwrap_err();
+    assert!(
+        e.contains("estimate_bandwidth") && e.contains("reaching_discretisation"),
+        "{e}"
+    );
     // The default horizon is not written out; another one is.
     let write = |p: &PpItsmcRobustParams| toml::to_string(p).unwrap();
     let default = PpItsmcRobustParams::default();

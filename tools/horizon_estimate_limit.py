@@ -10,6 +10,14 @@ N h is x_k = s^_k / N + e_k; the plant s_{k+1} = s_k - b x_k. For each N
 and beta: the largest spectral radius over 15 plant gains b in [0.25, 2]
 and true delays 0..3 (and 0..2).
 
+With the estimate low-passed at a bandwidth wb (beta = 1 - exp(-wb h)) the
+same is done for the linear sampled surface loop of docs/implicit_sta.md
+(I14, I15: s = Kp p + v, u = -Kp v - u_ar, v += h b u, p += h v, fix 6's
+predictor told 2 periods with its 10/s low-pass, the linear implicit law
+over the horizon with the estimate in its prediction, I16), over phi from 5
+to 1e6: the rule of I16 takes the fastest of the bandwidths tried that keeps
+it stable over the box.
+
     python tools/horizon_estimate_limit.py results/analysis/horizon_estimate_limit.json
 """
 
@@ -47,6 +55,54 @@ def limit_matrix(n: float, b: float, d: int, d_true: int, beta: float) -> np.nda
     return out
 
 
+KP, A20, A40, H = 20.0, 10.0, 200.0, 1e-3
+
+
+def surface_matrix(phi: float, b: float, d_true: int, d: int, n: float, beta: float,
+                   wb_predictor: float = 10.0) -> np.ndarray:
+    """The linear surface loop with the implicit law over n periods and the
+    low-passed estimate (gain beta per period). State [p_k .. p_{k-D},
+    v_k .. v_{k-D}, zeta, a_{k-1} .. a_{k-d}, abar, s_prev, h u_ar,prev, e]."""
+    big_h = n * H
+    dm = max(d_true, d, 1)
+    dim = 2 * (dm + 1) + 1 + d + 1 + 3
+    iv0, iz = dm + 1, 2 * (dm + 1)
+    ibar = iz + d + 1
+    isp, ixp, ie = ibar + 1, ibar + 2, ibar + 3
+    eye = np.eye(dim)
+    p_seen, v_seen = eye[d_true].copy(), eye[iv0 + d_true].copy()
+    for j in range(d, 0, -1):
+        v_seen = v_seen + H * eye[iz + j]
+        p_seen = p_seen + H * v_seen
+    s = KP * p_seen + v_seen
+    a2, a4 = A20 * phi, A40 * phi * phi
+    e = eye[ie] + beta * (s - eye[isp] + eye[ixp] - eye[ie])
+    sp = s + n * e
+    c = 1.0 + big_h * a2 + big_h * big_h * a4
+    y = (sp - big_h * eye[iz]) / c
+    u_ar = (sp - y) / big_h
+    u = -KP * v_seen - u_ar
+    out = np.zeros((dim, dim))
+    v_next = eye[iv0] + H * b * u
+    out[iv0] = v_next
+    out[0] = eye[0] + H * v_next
+    for j in range(1, dm + 1):
+        out[j] = eye[j - 1]
+        out[iv0 + j] = eye[iv0 + j - 1]
+    out[iz] = eye[iz] + H * a4 * y
+    bp = 1.0 - np.exp(-wb_predictor * H) if d > 0 else 0.0
+    bar = (1.0 - bp) * eye[ibar] + bp * u if bp > 0 else np.zeros(dim)
+    out[ibar] = bar
+    if d > 0:
+        out[iz + 1] = u - bar
+        for j in range(2, d + 1):
+            out[iz + j] = eye[iz + j - 1]
+    out[isp] = s
+    out[ixp] = H * u_ar
+    out[ie] = e
+    return out
+
+
 def main(argv: list[str]) -> int:
     gains = np.linspace(0.25, 2.0, 15)
     rows = []
@@ -56,9 +112,25 @@ def main(argv: list[str]) -> int:
                              for b in gains for dt in range(t + 1)) for t in (2, 3)}
             rows.append({"N": n, "beta": beta, "worst_radius_true_delay_0_to_3": round(radius[3], 4),
                          "worst_radius_true_delay_0_to_2": round(radius[2], 4)})
-    doc = {"what": __doc__.split("\n\n")[0], "told_delay": 2, "plant_gains": [0.25, 2.0, 15], "rows": rows}
+    surface = []
+    phis = np.geomspace(5.0, 1e6, 25)
+    box = [0.25, 0.28, 0.5, 1.0, 1.5, 2.0]
+    for wb in (0.0, 20.0, 50.0, 100.0, 200.0):
+        beta = 1.0 - np.exp(-wb * H)
+        worst, at = 0.0, None
+        for b in box:
+            for dt in range(4):
+                for phi in phis:
+                    r = float(np.max(np.abs(np.linalg.eigvals(surface_matrix(phi, b, dt, 2, 3.0, beta)))))
+                    if r > worst:
+                        worst, at = r, {"b": b, "true_delay": dt, "phi": float(phi)}
+        surface.append({"N": 3, "bandwidth": wb, "beta": round(float(beta), 5), "worst_radius": round(worst, 4),
+                        "at": at})
+    doc = {"what": __doc__.split("\n\n")[0], "told_delay": 2, "plant_gains": [0.25, 2.0, 15], "rows": rows,
+           "surface_loop": {"plant_gains": box, "true_delays": [0, 1, 2, 3], "phi": [5.0, 1e6, 25],
+                            "rows": surface}}
     Path(argv[1]).write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")
-    for r in rows:
+    for r in rows + surface:
         print(r)
     return 0
 

@@ -183,6 +183,22 @@ pub fn disturbance_estimate(s: f64, s_prev: f64, u_prev: f64, h_prev: f64) -> f6
     (s - s_prev) / h_prev + u_prev
 }
 
+/// The disturbance estimate of (I13) low-passed (I16): `w_k = w_{k-1} +
+/// beta (w^_k - w_{k-1})` with `w^_k` = [`disturbance_estimate`]`(s, s_prev,
+/// u_prev, h_prev)`; `beta = 1` is the raw estimate, `beta = 0` keeps
+/// `w_prev`. The controllers take `beta = 1 - exp(-wb h)` for a bandwidth wb.
+#[inline]
+pub fn filtered_estimate(
+    w_prev: f64,
+    s: f64,
+    s_prev: f64,
+    u_prev: f64,
+    h_prev: f64,
+    beta: f64,
+) -> f64 {
+    w_prev + beta * (disturbance_estimate(s, s_prev, u_prev, h_prev) - w_prev)
+}
+
 /// The conditioned implicit step under `|u| <= limit` (I10): the free step
 /// of [`implicit_step`] when it respects the limit; otherwise
 /// `u = limit sgn(u_free)` and the integral is driven by the realisable

@@ -64,6 +64,7 @@ use self::phi_bounds::PhiBounds;
 use self::surface_offset::SurfaceOffset;
 use super::declared::Ablation;
 use super::delay_predictor::{self as predictor, shifted, Predictor};
+use super::implicit_sta;
 use super::params::GainCondition;
 use super::pp_itsmc::{PpStep, SIGNALS_PER_JOINT};
 use super::pp_itsmc_robust_params::{PpItsmcRobustParams, TOLD_KEYS};
@@ -81,7 +82,7 @@ use crate::performance::{ErrorTransform, PerformanceFunction, TransformedError};
 /// The named ablations: each changes one fix from its default
 /// (docs/pp_itsmc_robust.md; `results/sweeps/sweep_ablation`). Conditional
 /// integration is off by default, so its ablation switches it on.
-pub const ABLATIONS: [Ablation; 10] = [
+pub const ABLATIONS: [Ablation; 11] = [
     Ablation {
         name: "leakage_off",
         keys: "leakage = 0.0",
@@ -126,6 +127,11 @@ pub const ABLATIONS: [Ablation; 10] = [
         name: "implicit_no_cap",
         keys: "reaching_discretisation = \"implicit\"\nphi_cap = 0.0",
         doc: "the implicit reaching law (docs/implicit_sta.md) in place of forward Euler, with no phi cap (fix 1b off)",
+    },
+    Ablation {
+        name: "implicit_estimate_no_cap",
+        keys: "reaching_discretisation = \"implicit\"\nphi_cap = 0.0\nimplicit_horizon = 3.0\nestimate_bandwidth = 50.0",
+        doc: "the implicit reaching law over a horizon of 3 periods with the disturbance estimate low-passed at 50/s in its prediction (docs/implicit_sta.md, I16), with no phi cap (fix 1b off)",
     },
     Ablation {
         name: "implicit_horizon_no_cap",
@@ -202,6 +208,14 @@ crate::joint_state! {
         /// The nominal acceleration M^-1 (sat(tau) - h^) of the latest calls,
         /// newest first (fix 6).
         acc_hist: [f64; predictor::MAX_DELAY] = "rad/s^2";
+        /// The sliding variable s of the latest call (the implicit law's
+        /// disturbance estimate, I16).
+        s_seen: f64 = "[s]";
+        /// The reaching law's output u_ar of the latest call.
+        u_reach: f64 = "[s]/s";
+        /// The low-passed disturbance estimate w of the latest call (I16;
+        /// 0 with `estimate_bandwidth = 0`).
+        w_est: f64 = "[s]/s";
     }
 }
 
@@ -519,17 +533,32 @@ impl Law for RobustLaw {
             let g = self.reaching.gains(phi);
             // The reaching law (eq. 22): forward Euler, or the implicit step
             // over the latest period (its integral advanced here, integrand 0).
-            let (u_ar, i_r, f_reach) = match p.reaching_discretisation {
+            let (u_ar, i_r, f_reach, w_est) = match p.reaching_discretisation {
                 ReachingDiscretisation::Explicit => (
                     self.reaching.output(s, &g, i_r),
                     i_r,
                     self.reaching.integrand(s, &g),
+                    0.0,
                 ),
                 ReachingDiscretisation::Implicit => {
+                    // I16: the previous period's mean disturbance, low-passed.
+                    let w = if p.estimate_bandwidth > 0.0 && !first && dt > 0.0 {
+                        let beta = 1.0 - (-p.estimate_bandwidth * dt).exp();
+                        implicit_sta::filtered_estimate(
+                            prev.w_est,
+                            s,
+                            prev.s_seen,
+                            prev.u_reach,
+                            dt,
+                            beta,
+                        )
+                    } else {
+                        0.0
+                    };
                     let (u, z_next) =
                         self.reaching
-                            .implicit_output(s, &g, i_r, dt, p.implicit_horizon);
-                    (u, z_next, 0.0)
+                            .implicit_output(s, &g, i_r, dt, p.implicit_horizon, w);
+                    (u, z_next, 0.0, w)
                 }
             };
             let f_s = self.surface.integrand(te.pi1, te.dpi1);
@@ -570,6 +599,9 @@ impl Law for RobustLaw {
                 chid_hist: shifted(&prev.chid_hist, prev.chid),
                 acc_hist: shifted(&prev.acc_hist, acc[i]),
                 acc_mean: prev.acc_mean,
+                s_seen: s,
+                u_reach: u_ar,
+                w_est,
             };
         }
         Ok(())

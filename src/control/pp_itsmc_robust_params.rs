@@ -50,6 +50,15 @@ controller_params! {
         /// `reaching_discretisation = "implicit"` [1].
         #[serde(skip_serializing_if = "is_one")]
         implicit_horizon: f64 = 1.0,
+        /// Bandwidth wb, 1/s, of the low-passed disturbance estimate in the
+        /// implicit law's prediction (`docs/implicit_sta.md`, I16): each call
+        /// takes `w = w_prev + beta (w^ - w_prev)`, `beta = 1 - exp(-wb h)`,
+        /// with `w^ = (s - s_prev) / h + u_ar,prev` the previous period's mean
+        /// disturbance on the nominal map (I13), so that the offset `H w` of
+        /// (I12) goes. Only with `reaching_discretisation = "implicit"`
+        /// [0: off].
+        #[serde(skip_serializing_if = "is_zero")]
+        estimate_bandwidth: f64 = 0.0,
         /// Fix 1a, leakage (sigma-modification) lambda of the adaptation, 1/s:
         /// `phi' = eta 1{|s| >= delta_s} - lambda (phi - phi0)` [0].
         leakage: f64 = 0.02,
@@ -120,6 +129,11 @@ controller_params! {
 /// file stays as it was).
 fn is_one(x: &f64) -> bool {
     *x == 1.0
+}
+
+/// Whether `x` is 0 (an option off, not written out).
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 impl PpItsmcRobustParams {
@@ -283,6 +297,18 @@ impl LawParams for PpItsmcRobustParams {
                 self.implicit_horizon,
                 "applies only with reaching_discretisation = \"implicit\" (the explicit law has \
                  no horizon)",
+            ));
+        }
+        rule::finite("estimate_bandwidth", self.estimate_bandwidth)?;
+        rule::non_negative("estimate_bandwidth", self.estimate_bandwidth)?;
+        if self.estimate_bandwidth > 0.0
+            && self.reaching_discretisation != ReachingDiscretisation::Implicit
+        {
+            return Err(Error::invalid(
+                "estimate_bandwidth",
+                self.estimate_bandwidth,
+                "applies only with reaching_discretisation = \"implicit\" (the estimate enters the \
+                 implicit law's prediction; docs/implicit_sta.md, I16)",
             ));
         }
         if self.reaching_discretisation == ReachingDiscretisation::Implicit {

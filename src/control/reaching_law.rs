@@ -138,9 +138,10 @@ impl AdaptiveSuperTwisting {
     }
 
     /// One implicit period (`docs/implicit_sta.md`, I3-I6) from `s`, the
-    /// gains `g`, the integral `z` this call starts from, the period `h`
-    /// and the horizon `horizon` (in periods, >= 1; 1 is I3-I6, more is
-    /// I15's horizon `H = horizon h`): `(u_ar, z_{k+1})`. `h = 0` (the first
+    /// gains `g`, the integral `z` this call starts from, the period `h`,
+    /// the horizon `horizon` (in periods, >= 1; 1 is I3-I6, more is I15's
+    /// horizon `H = horizon h`) and a disturbance estimate `w_hat` in the
+    /// prediction (0: none; I13, I16): `(u_ar, z_{k+1})`. `h = 0` (the first
     /// call) gives the explicit output and leaves the integral, the step's
     /// limit h -> 0 exactly.
     #[inline]
@@ -151,9 +152,10 @@ impl AdaptiveSuperTwisting {
         z: f64,
         h: f64,
         horizon: f64,
+        w_hat: f64,
     ) -> (f64, f64) {
         if h > 0.0 {
-            let st = implicit_step_horizon(s, z, h, horizon * h, gains, 0.0);
+            let st = implicit_step_horizon(s, z, h, horizon * h, gains, w_hat);
             (st.u, st.z_next)
         } else {
             (self.output(s, gains, z), z)
@@ -252,7 +254,7 @@ impl SurfaceStaJoint {
                 (reaching.output(s, &g, i_r), i_r, reaching.integrand(s, &g))
             }
             ReachingDiscretisation::Implicit => {
-                let (u_ar, z_next) = reaching.implicit_output(s, &g, i_r, dt, 1.0);
+                let (u_ar, z_next) = reaching.implicit_output(s, &g, i_r, dt, 1.0, 0.0);
                 (u_ar, z_next, 0.0)
             }
         };
