@@ -16,11 +16,13 @@ at most the torque limit on the reference:
 steady-state RMS error, TV(tau)/s and peak torque, and the samples one
 form kept and the other did not.
 
-    python tools/compare_implicit.py EXPLICIT_ROOT IMPLICIT_ROOT OUT [--variant horizon] [eval_X ...]
+    python tools/compare_implicit.py EXPLICIT_ROOT IMPLICIT_ROOT OUT [--variant horizon|estimate] [eval_X ...]
 
 with ``EXPLICIT_ROOT/eval_X/summary.csv`` and
 ``IMPLICIT_ROOT/eval_X_implicit/summary.csv`` (with ``--variant horizon``:
-``eval_X_horizon``, the implicit law over I15's 3-period horizon).
+``eval_X_horizon``, the implicit law over I15's 3-period horizon; with
+``--variant estimate``: ``eval_X_estimate``, that with I16's low-passed
+disturbance estimate).
 """
 
 from __future__ import annotations
@@ -51,6 +53,9 @@ VARIANTS = {
     "horizon": ("The implicit reaching law over a 3-period horizon (no phi cap)",
                 "the declared ablation `implicit_horizon_no_cap`: `implicit_no_cap` with `implicit_horizon = 3`, I15's rule d + 1 for the "
                 "design's 2 ms (docs/implicit_sta.md)"),
+    "estimate": ("The implicit reaching law over a 3-period horizon with a low-passed disturbance estimate (no phi cap)",
+                 "the declared ablation `implicit_estimate_no_cap`: `implicit_horizon = 3` and "
+                 "`estimate_bandwidth = 50`, I16's rules (docs/implicit_sta.md), no phi cap"),
 }
 
 

@@ -27,7 +27,7 @@
   <option timestep="0.001">
     <flag autoreset="disable" />
   </option>
-  <size nuserdata="785" />
+  <size nuserdata="827" />
   <asset>
     <mesh name="link0" content_type="model/stl" file="meshes/link0.stl" />
     <mesh name="link1" content_type="model/stl" file="meshes/link1.stl" />
