@@ -5,10 +5,12 @@
   written out, ``"implicit"`` is and reads back; the implicit controller's
   first call is the explicit one's (the step's limit h -> 0), its later
   calls differ.
-- Each ``eval_X_implicit.toml`` is ``eval_X.toml`` on the same samples: the
-  same seed, sample count and design, every shared parameter's draw and the
-  noise seed equal sample by sample, pp_itsmc_robust alone with the declared
-  ablation ``implicit_no_cap``, and a criterion written in the file.
+- Each ``eval_X_implicit.toml`` (and its ``_horizon`` and ``_estimate``
+  variants) is ``eval_X.toml`` on the same samples: the same seed, sample
+  count and design, every shared parameter's draw and the noise seed equal
+  sample by sample, pp_itsmc_robust alone with its declared ablation
+  (``implicit_no_cap``, ``implicit_horizon_no_cap``,
+  ``implicit_estimate_no_cap``), and the same criterion written in the file.
 """
 
 from __future__ import annotations
@@ -47,18 +49,28 @@ def test_the_key_through_the_bindings():
     assert not np.array_equal(a, b)
 
 
+#: Each variant's file suffix and the ablation it runs (docs/implicit_sta.md:
+#: the plain form, I15's horizon, I16's horizon with the estimate).
+VARIANTS = {"implicit": "implicit_no_cap", "horizon": "implicit_horizon_no_cap",
+            "estimate": "implicit_estimate_no_cap"}
+
+
+@pytest.mark.parametrize("variant", sorted(VARIANTS))
 @pytest.mark.parametrize("name", EVALS)
-def test_the_implicit_eval_file_runs_the_same_samples(name):
+def test_the_implicit_eval_file_runs_the_same_samples(name, variant):
     base = load_sweep_config(CONFIGS / f"{name}.toml")
-    imp = load_sweep_config(CONFIGS / f"{name}_implicit.toml")
+    imp = load_sweep_config(CONFIGS / f"{name}_{variant}.toml")
     assert (imp.seed, imp.samples, imp.grid_size) == (base.seed, base.samples, base.grid_size)
     assert imp.controllers == ("pp_itsmc_robust",) and "pp_itsmc_robust" in base.controllers
-    raw = {n: tomllib.loads((CONFIGS / f"{n}.toml").read_text(encoding="utf-8")) for n in (name, f"{name}_implicit")}
-    assert raw[name]["design"] == raw[f"{name}_implicit"]["design"]
-    assert raw[name]["params"] == {k: v for k, v in raw[f"{name}_implicit"]["params"].items() if k != "pp_itsmc_robust"}
-    assert raw[f"{name}_implicit"]["params"]["pp_itsmc_robust"] == {
-        "ablation": {"dist": "grid", "values": ["implicit_no_cap"]}}
+    v = f"{name}_{variant}"
+    raw = {n: tomllib.loads((CONFIGS / f"{n}.toml").read_text(encoding="utf-8")) for n in (name, v)}
+    assert raw[name]["design"] == raw[v]["design"]
+    assert raw[name]["params"] == {k: x for k, x in raw[v]["params"].items() if k != "pp_itsmc_robust"}
+    assert raw[v]["params"]["pp_itsmc_robust"] == {"ablation": {"dist": "grid", "values": [VARIANTS[variant]]}}
     assert imp.expect is not None and imp.expect["controller"] == "pp_itsmc_robust" and imp.expect["why"]
+    # Every variant is held to the same criterion as the plain form's file.
+    plain = load_sweep_config(CONFIGS / f"{name}_implicit.toml")
+    assert imp.expect["kept_fraction_min"] == plain.expect["kept_fraction_min"]
     names = [p.name for p in base.params]
     for i in range(0, base.samples, max(1, base.samples // 40)):
         a, b = draw_sample(base, i), draw_sample(imp, i)
@@ -72,3 +84,28 @@ def test_the_implicit_eval_runs_a_smoke_sample(tmp_path):
     res = run_sweep(cfg, tmp_path / "out", progress=False, figures=False, report=False)
     assert list(res.summary["controller"]) == ["PP-ITSMC-ROBUST"] * 2
     assert set(res.summary["status"]) <= {"ok", "envelope_exit"}
+
+
+def test_the_horizon_and_the_estimate_through_the_bindings():
+    arm = pp.Arm.default()
+    c = pp.PpItsmcRobust(arm)
+    assert "implicit_horizon" not in c.params() and "estimate_bandwidth" not in c.params()
+    c = pp.PpItsmcRobust(arm, reaching_discretisation="implicit", phi_cap=0.0, implicit_horizon=3.0,
+                         estimate_bandwidth=50.0)
+    assert c.params()["implicit_horizon"] == 3.0 and c.params()["estimate_bandwidth"] == 50.0
+    names = [n for n, _unit in c.state_names()]
+    assert [f"w_est_{i}" for i in (1, 2, 3)] == [n for n in names if n.startswith("w_est")]
+    for bad in ({"implicit_horizon": 0.5}, {"estimate_bandwidth": -1.0}):
+        with pytest.raises(ValueError, match=next(iter(bad))):
+            pp.PpItsmcRobust(arm, reaching_discretisation="implicit", **bad)
+    with pytest.raises(ValueError, match="estimate_bandwidth"):
+        pp.PpItsmcRobust(arm, estimate_bandwidth=50.0)
+    # The estimate needs a previous call: the first call is the horizon's alone (the
+    # explicit output, h = 0), and once the estimate has a period to go on it moves the output.
+    q_ref = np.array([0.1, 0.2, 0.3])
+    q = q_ref + np.array([0.05, -0.02, 0.03])
+    zero = np.zeros(3)
+    h = pp.PpItsmcRobust(arm, reaching_discretisation="implicit", phi_cap=0.0, implicit_horizon=3.0)
+    outs = [[ctrl.torque(t, q + 0.01 * t, zero, q_ref, zero, zero) for t in (0.0, 1e-3, 2e-3)] for ctrl in (h, c)]
+    assert np.array_equal(outs[0][0], outs[1][0])
+    assert not np.array_equal(outs[0][2], outs[1][2])
