@@ -240,7 +240,7 @@ def test_repeated_forward_at_the_same_time_is_idempotent(setup):
 
 def test_the_callback_copies_only_the_running_loops_state(setup):
     """The state and previous blocks are sized for the largest registered
-    controller (pp_itsmc_robust's 2 + 30 n); each step (and each repeat at
+    controller (pp_itsmc_robust's 2 + 33 n); each step (and each repeat at
     the same t) reads and writes only the running loop's state: PP-ITSMC's
     is much shorter, and the rest of both blocks keeps what it held."""
     cfg, arm, ref, eff, env, q0, qd0 = setup
