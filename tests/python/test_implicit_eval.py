@@ -109,3 +109,26 @@ def test_the_horizon_and_the_estimate_through_the_bindings():
     outs = [[ctrl.torque(t, q + 0.01 * t, zero, q_ref, zero, zero) for t in (0.0, 1e-3, 2e-3)] for ctrl in (h, c)]
     assert np.array_equal(outs[0][0], outs[1][0])
     assert not np.array_equal(outs[0][2], outs[1][2])
+
+
+def test_the_fresh_seed_pair_runs_the_same_samples():
+    """eval_fresh_harsh (the capped explicit form) and its estimate file share
+    eval_harsh's family and design on a seed of their own, sample by sample."""
+    base = load_sweep_config(CONFIGS / "eval_fresh_harsh.toml")
+    est = load_sweep_config(CONFIGS / "eval_fresh_harsh_estimate.toml")
+    harsh = load_sweep_config(CONFIGS / "eval_harsh.toml")
+    used = {load_sweep_config(p).seed for p in CONFIGS.glob("*.toml")
+            if p.stem.startswith(("eval_", "sweep_", "train_")) and not p.stem.startswith("eval_fresh_")}
+    assert base.seed == est.seed and base.seed not in used
+    assert (base.samples, base.grid_size) == (est.samples, est.grid_size) == (harsh.samples, harsh.grid_size)
+    raw = {n: tomllib.loads((CONFIGS / f"{n}.toml").read_text(encoding="utf-8"))
+           for n in ("eval_harsh", "eval_fresh_harsh", "eval_fresh_harsh_estimate")}
+    assert raw["eval_harsh"]["design"] == raw["eval_fresh_harsh"]["design"] == raw["eval_fresh_harsh_estimate"]["design"]
+    assert raw["eval_harsh"]["params"] == raw["eval_fresh_harsh"]["params"]
+    assert raw["eval_fresh_harsh_estimate"]["params"]["pp_itsmc_robust"] == {
+        "ablation": {"dist": "grid", "values": ["implicit_estimate_no_cap"]}}
+    for i in range(0, base.samples, 9):
+        a, b = draw_sample(base, i), draw_sample(est, i)
+        assert a.noise_seed == b.noise_seed
+        for p in base.params:
+            assert np.array_equal(a.values[p.name], b.values[p.name]), (i, p.name)
