@@ -60,7 +60,7 @@ fn every_fix_off_is_the_paper_controller_bit_for_bit() {
 }
 
 /// The flat state of the robust controller (layout of `state_len`).
-fn state(t_prev: f64, blocks: [&[f64]; 30]) -> Vec<f64> {
+fn state(t_prev: f64, blocks: [&[f64]; 33]) -> Vec<f64> {
     let mut s = vec![1.0, t_prev];
     for b in blocks {
         s.extend_from_slice(b);
@@ -103,7 +103,7 @@ fn nominal_closed_loop_gives_s_dot_equal_minus_u_ar_with_offset_and_compensator(
             t - gap,
             [
                 &i_s, &i_r, &phi, &z, &z, &z, &c_prev, &z, &z, &z, &never, &never, &chi0, &chid0,
-                &z, &z, &z, &z, &never, &z, &z, &z, &z, &z, &z, &z, &z, &z, &z, &z,
+                &z, &z, &z, &z, &never, &z, &z, &z, &z, &z, &z, &z, &z, &z, &z, &z, &z, &z, &z,
             ],
         ))
         .unwrap();
@@ -465,7 +465,7 @@ fn the_compensator_is_aligned_with_the_measurement_delay() {
         // t_saturated, 11 t_widened, 12 chi (call k-1), 18 t_a, 20.. chi_hist.
         let (c1, c2, c3) = (c(1), c(2), c(3));
         let c0 = c(0);
-        let mut blocks: [&[f64]; 30] = [&z; 30];
+        let mut blocks: [&[f64]; 33] = [&z; 33];
         blocks[2] = &one;
         for b in [10, 11, 18] {
             blocks[b] = &never;
