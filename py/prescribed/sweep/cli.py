@@ -45,7 +45,7 @@ def add_sweep_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser
     p.add_argument("--samples", type=int, default=None, help="override [sweep].samples (e.g. a reduced run)")
     p.add_argument("--duration", type=float, default=None, help="override the episode duration, s")
     p.add_argument("--resume", action="store_true", help="continue a killed sweep in --out, skipping finished shards")
-    p.add_argument("--overwrite", action="store_true", help="discard the results already in --out")
+    p.add_argument("--overwrite", action="store_true", help="replace the sweep already in --out (it is kept in OUT/.previous/ until the new one is written, and put back if the run fails)")
     p.add_argument("--write-mjcf", type=int, default=None, metavar="I",
                    help="only write sample I's exact MJCF to OUT/sample-NNNNN.xml (no sweep)")
     p.add_argument("--no-figures", action="store_true", help="skip the figures")
