@@ -161,7 +161,11 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         return 2
     except KeyboardInterrupt:
         # Result folders are staged and swapped in whole: nothing half-written is left.
-        print("interrupted: no results were written for the unfinished run", file=sys.stderr)
+        # A sweep keeps the shards it finished (for --resume) and, under
+        # --overwrite, has put the previous sweep back (sweep/runner.py).
+        print("interrupted: the unfinished run wrote no results (a sweep keeps its finished shards for --resume, "
+              "or under --overwrite puts the previous sweep back)",
+              file=sys.stderr)
         return 130
 
 
