@@ -1,7 +1,7 @@
 //! Implicit (backward Euler in the set-valued sign) discretisation of the
 //! adaptive super-twisting reaching law of eq. 22-24; the derivation, its
 //! assumptions and the sources are in `docs/implicit_sta.md`, whose equation
-//! labels (I1)..(I14) the comments below quote.
+//! labels (I1)..(I16) the comments below quote.
 //!
 //! With the nominal model exact the closed loop is `s' = -u_ar` (eq. 25,
 //! d = 0), so under a zero-order hold of period `h` the nominal map of one
@@ -29,7 +29,13 @@
 //!
 //! [`implicit_surface_loop_matrix`] and
 //! [`implicit_surface_loop_matrix_delayed`] put the law into the surface
-//! loop of [`super::surface_loop`] (I14).
+//! loop of [`super::surface_loop`] (I14);
+//! [`implicit_surface_loop_matrix_horizon`] takes it over a horizon `H = N h`
+//! with the true delay apart from the told one (I15), and
+//! [`implicit_surface_loop_matrix_estimate`] adds the low-passed disturbance
+//! estimate to its prediction (I16). [`horizon_limit_matrix`] and
+//! [`horizon_estimate_limit_matrix`] are the phi -> inf limits of the
+//! reaching loop alone, without and with the estimate.
 //!
 //! Wired into [`super::PpItsmc`] and [`super::PpItsmcRobust`] by the key
 //! `reaching_discretisation = "implicit"`
@@ -543,6 +549,69 @@ pub fn implicit_surface_loop_matrix_horizon(
     })
 }
 
+/// The sampled surface loop of [`implicit_surface_loop_matrix_horizon`] with
+/// the low-passed disturbance estimate of (I16) in the law's prediction: the
+/// linearisation of what `pp_itsmc_robust` computes with
+/// `reaching_discretisation = "implicit"`, `implicit_horizon = horizon` and
+/// `estimate_bandwidth = wb > 0` at `beta = 1 - exp(-wb h)` (its
+/// [`filtered_estimate`] of the surface it sees, predicted when `sl.predicted`,
+/// and of its previous `s_seen` and `u_reach`, then [`implicit_step_horizon`]
+/// with `w_hat = w_est`). With `e = h w` (the estimate times the period):
+///
+/// ```text
+/// e_k    = e_{k-1} + beta (s_k - s_{k-1} + h u_ar,k-1 - e_{k-1})       (I13, I16)
+/// y      = (s_k + N e_k - H zeta_k) / c,   c = 1 + H a2 + H^2 a4        (s + H w_k = s + N e_k)
+/// u_ar,k = (s_k + N e_k - y) / H,   u = -Kp v - u_ar,k,   zeta += h a4 y
+/// ```
+///
+/// where `s` is the surface of what the controller sees and `N = horizon`.
+/// State: [`implicit_surface_loop_matrix_horizon`]'s, then
+/// `[s_{k-1}, h u_ar,k-1, e_{k-1}]` (`SurfaceLoop::matrix_with_extra`). With
+/// `beta = 0` the estimate is held, not fed: the leading block is
+/// [`implicit_surface_loop_matrix_horizon`] entry for entry, the columns of
+/// `s_{k-1}` and `h u_ar,k-1` are 0 and `e`'s row is its own, so the
+/// spectrum is the horizon's and `{0, 0, 1}` (tested). The controller with
+/// `estimate_bandwidth = 0` has no estimate at all (`w_est = 0`): its loop is
+/// [`implicit_surface_loop_matrix_horizon`].
+pub fn implicit_surface_loop_matrix_estimate(
+    sl: &super::surface_loop::SurfaceLoop,
+    phi: f64,
+    horizon: f64,
+    true_delay: usize,
+    beta: f64,
+) -> DMatrix<f64> {
+    let (a2, a4, h, _) = sl.gains(phi);
+    let big_h = horizon * h;
+    let c = 1.0 + big_h * a2 + big_h * big_h * a4;
+    let kp = sl.kp;
+    sl.matrix_with_extra(phi, true_delay, 3, |rows| {
+        let n = rows.s.len();
+        let (s_prev, x_prev, e_prev) = (&rows.extra[0], &rows.extra[1], &rows.extra[2]);
+        // h w^ = s - s_prev + h u_ar,prev; e = e_prev + beta (h w^ - e_prev).
+        let mut hw = rows.s.to_vec();
+        axpy(&mut hw, -1.0, s_prev);
+        axpy(&mut hw, 1.0, x_prev);
+        let mut e = e_prev.clone();
+        axpy(&mut e, -beta, e_prev);
+        axpy(&mut e, beta, &hw);
+        // The prediction at the horizon's end: s + H w = s + N e.
+        let mut sp = rows.s.to_vec();
+        axpy(&mut sp, horizon, &e);
+        let mut y = vec![0.0; n];
+        axpy(&mut y, 1.0 / c, &sp);
+        axpy(&mut y, -big_h / c, rows.zeta);
+        let mut u = vec![0.0; n];
+        axpy(&mut u, -kp, rows.v_seen);
+        axpy(&mut u, -1.0 / big_h, &sp);
+        axpy(&mut u, 1.0 / big_h, &y);
+        // h u_ar = (sp - y) / N.
+        let mut x_next = vec![0.0; n];
+        axpy(&mut x_next, 1.0 / horizon, &sp);
+        axpy(&mut x_next, -1.0 / horizon, &y);
+        (u, y, vec![rows.s.to_vec(), x_next, e])
+    })
+}
+
 /// Spectral radius of [`implicit_surface_loop_matrix_delayed`].
 pub fn implicit_surface_spectral_radius_delayed(
     sl: &super::surface_loop::SurfaceLoop,
@@ -603,4 +672,80 @@ pub fn horizon_limit_matrix(n: f64, b: f64, d: usize, d_true: usize) -> DMatrix<
         }
     }
     m
+}
+
+/// [`horizon_limit_matrix`] with the low-passed estimate of (I16) in the
+/// prediction: the phi -> inf limit of the reaching loop alone with
+/// `x = h u`, the ideal nominal predictor told `d` behind the true delay
+/// `d_true`, horizon `n` periods, plant gain `b`:
+///
+/// ```text
+/// s^_k = s_{k-d'} - sum_{j=1..d} x_{k-j}
+/// e_k  = e_{k-1} + beta (s^_k - s^_{k-1} + x_{k-1} - e_{k-1})   (e = h w, I13, I16)
+/// x_k  = s^_k / N + e_k,   s_{k+1} = s_k - b x_k
+/// ```
+///
+/// State `[s_k .. s_{k-d'}, x_{k-1} .. x_{k-m}, s^_{k-1}, e_{k-1}]`,
+/// `m = max(d, 1)` (the estimate needs `x_{k-1}` even without prediction).
+/// Its characteristic equation is
+///
+/// ```text
+/// N (l - 1)^2 + (b l^-d' + (l - 1) sum_{j=1..d} l^-j) ((1 + N beta)(l - 1) + beta) = 0
+/// ```
+///
+/// (tested at its eigenvalues): `beta = 0` is [`horizon_limit_matrix`]'s
+/// equation times `(l - 1)`, the held estimate (and the stored `s^_{k-1}`,
+/// with `x_{k-1}` for `d = 0`, at 0); `beta = 1`, `N = 1`, `d = d' = 0` is
+/// (I13)'s `l^2 - 2 (1 - b) l + (1 - b) = 0`, the limit of
+/// [`estimated_loop_matrix`].
+pub fn horizon_estimate_limit_matrix(
+    n: f64,
+    b: f64,
+    d: usize,
+    d_true: usize,
+    beta: f64,
+) -> DMatrix<f64> {
+    let ns = d_true + 1;
+    let m = d.max(1);
+    let dim = ns + m + 2;
+    let ix = |j: usize| ns + j - 1; // x_{k-j}, j = 1..m
+    let (i_sh, i_e) = (ns + m, ns + m + 1);
+    let unit = |k: usize| {
+        let mut r = vec![0.0; dim];
+        r[k] = 1.0;
+        r
+    };
+    let mut s_hat = unit(d_true);
+    for j in 1..=d {
+        s_hat[ix(j)] -= 1.0;
+    }
+    // h w^ = s^_k - s^_{k-1} + x_{k-1}; e = e_prev + beta (h w^ - e_prev).
+    let mut hw = s_hat.clone();
+    axpy(&mut hw, -1.0, &unit(i_sh));
+    axpy(&mut hw, 1.0, &unit(ix(1)));
+    let mut e = unit(i_e);
+    axpy(&mut e, -beta, &unit(i_e));
+    axpy(&mut e, beta, &hw);
+    let mut x = vec![0.0; dim];
+    axpy(&mut x, 1.0 / n, &s_hat);
+    axpy(&mut x, 1.0, &e);
+    let mut out = DMatrix::zeros(dim, dim);
+    let mut set = |row: usize, r: &[f64]| {
+        for (k, v) in r.iter().enumerate() {
+            out[(row, k)] = *v;
+        }
+    };
+    let mut s_next = unit(0);
+    axpy(&mut s_next, -b, &x);
+    set(0, &s_next);
+    for i in 1..ns {
+        set(i, &unit(i - 1));
+    }
+    set(ix(1), &x);
+    for j in 2..=m {
+        set(ix(j), &unit(ix(j - 1)));
+    }
+    set(i_sh, &s_hat);
+    set(i_e, &e);
+    out
 }

@@ -101,15 +101,36 @@ impl SurfaceLoop {
         true_delay: usize,
         law: impl FnOnce(LawRows<'_>) -> (Vec<f64>, Vec<f64>),
     ) -> DMatrix<f64> {
+        self.matrix_with_extra(phi, true_delay, 0, |rows| {
+            let (u, x) = law(rows);
+            (u, x, Vec::new())
+        })
+    }
+
+    /// [`Self::matrix_with`] with `extra` states of the law's own appended
+    /// after `abar_k` (a disturbance estimate and what it differences,
+    /// `docs/implicit_sta.md`, I16): `law` sees their unit rows in
+    /// [`LawRows::extra`] and returns, besides `(u, x)`, the `extra` rows of
+    /// their next values over the state. `extra = 0` is
+    /// [`Self::matrix_with`], entry for entry; the other rows do not depend
+    /// on `extra`.
+    pub(crate) fn matrix_with_extra(
+        &self,
+        phi: f64,
+        true_delay: usize,
+        extra: usize,
+        law: impl FnOnce(LawRows<'_>) -> (Vec<f64>, Vec<f64>, Vec<Vec<f64>>),
+    ) -> DMatrix<f64> {
         let d = self.delay;
         let dm = d.max(true_delay);
         let (_, a4, h, kp) = self.gains(phi);
-        let n = 2 * (dm + 1) + 1 + d + 1;
+        let n = 2 * (dm + 1) + 1 + d + 1 + extra;
         let ip = |j: usize| j;
         let iv = |j: usize| dm + 1 + j;
         let iz = 2 * (dm + 1);
         let ia = |j: usize| iz + j; // a_{k-j}, j = 1..d
-        let ibar = n - 1;
+        let ibar = iz + d + 1;
+        let ix = |j: usize| ibar + 1 + j; // the law's extra states, j = 0..extra
         let unit = |k: usize| {
             let mut r = vec![0.0; n];
             r[k] = 1.0;
@@ -127,11 +148,14 @@ impl SurfaceLoop {
         let mut s = vec![0.0; n];
         axpy(&mut s, kp, &p_seen);
         axpy(&mut s, 1.0, &v_seen);
-        let (u, x) = law(LawRows {
+        let extra_units: Vec<Vec<f64>> = (0..extra).map(|j| unit(ix(j))).collect();
+        let (u, x, extra_next) = law(LawRows {
             s: &s,
             v_seen: &v_seen,
             zeta: &unit(iz),
+            extra: &extra_units,
         });
+        assert_eq!(extra_next.len(), extra, "one next row per extra state");
         let mut m = DMatrix::zeros(n, n);
         let mut set = |row: usize, r: &[f64]| {
             for (k, x) in r.iter().enumerate() {
@@ -173,6 +197,9 @@ impl SurfaceLoop {
             for j in 2..=d {
                 set(ia(j), &unit(ia(j - 1)));
             }
+        }
+        for (j, r) in extra_next.iter().enumerate() {
+            set(ix(j), r);
         }
         m
     }
@@ -245,6 +272,10 @@ pub(crate) struct LawRows<'a> {
     pub v_seen: &'a [f64],
     /// The reaching integral zeta.
     pub zeta: &'a [f64],
+    /// The unit rows of the law's extra states
+    /// ([`SurfaceLoop::matrix_with_extra`]; empty for
+    /// [`SurfaceLoop::matrix_with`]).
+    pub extra: &'a [Vec<f64>],
 }
 
 /// `y += a x`.
