@@ -18,9 +18,9 @@
 use std::path::Path;
 
 use prescribed::control::implicit_sta::{
-    estimated_spectral_radius, horizon_limit_matrix, implicit_loop_matrix,
-    implicit_surface_loop_matrix, implicit_surface_loop_matrix_horizon,
-    implicit_surface_spectral_radius_delayed,
+    estimated_spectral_radius, horizon_estimate_limit_matrix, horizon_limit_matrix,
+    implicit_loop_matrix, implicit_surface_loop_matrix, implicit_surface_loop_matrix_estimate,
+    implicit_surface_loop_matrix_horizon, implicit_surface_spectral_radius_delayed,
 };
 use prescribed::control::params::PpItsmcParams;
 use prescribed::control::sampled_data::{
@@ -792,6 +792,255 @@ fn implicit_the_horizon() {
         p.contains("(a grid of 19 gains and\n61 values of φ)")
             || p.contains("(a grid of 19 gains and 61 values of φ)")
     );
+}
+
+/// (I16): the estimate's run on the nominal map, the bandwidth table through
+/// the surface loop with the estimate (`implicit_surface_loop_matrix_estimate`;
+/// "none": the horizon's loop alone) on the box the prose states, the rule
+/// read off it and its margin, the phi -> inf limit loop
+/// (`horizon_estimate_limit_matrix`), and the numpy tool's JSON against the
+/// printed table.
+#[test]
+fn implicit_the_estimate_for_the_horizon() {
+    use prescribed::control::implicit_sta::{filtered_estimate, implicit_step_horizon};
+    use prescribed::control::AdaptiveSuperTwisting;
+    let sec = section(IMPLICIT, "## A disturbance estimate for the horizon (I16)");
+    let p = prose(&sec);
+    // (I13)'s raw estimate: its limit loop (beta = 1, N = 1, no delay) is
+    // stable iff b < 4/3.
+    assert!(p.contains("Raw, that estimate is stable at large φ only for b < 4/3."));
+    let raw = |b: f64| matrix_spectral_radius(&horizon_estimate_limit_matrix(1.0, b, 0, 0, 1.0));
+    assert!(raw(0.05) < 1.0 && raw(4.0 / 3.0 - 1e-3) < 1.0 && raw(4.0 / 3.0 + 1e-3) > 1.0);
+    // The run on the nominal map s' = -u + w, held over each period.
+    let key = "The test runs the nominal map with w =";
+    let v = numbers_after(&p, key, 5);
+    assert!(p.contains(&format!(
+        "{key} {}, φ = {}, H = {} ms and ω_w = {}/s: s ends below {} with the estimate and at \
+         H w without it",
+        v[0], v[1], v[2], v[3], v[4]
+    )));
+    let [w, phi, big_h, wb, tol] = [0, 1, 2, 3, 4].map(|k| parse(&v[k]).0);
+    let big_h = big_h * 1e-3;
+    let law = AdaptiveSuperTwisting::new(10.0, A20, 30.0, A40, 30.0, 0.01).unwrap();
+    let beta = 1.0 - (-wb * H).exp();
+    for estimate in [false, true] {
+        let (mut s, mut z, mut w_est, mut prev) = (0.2, 0.0, 0.0, None);
+        for _ in 0..20_000 {
+            if let (true, Some((sp, up))) = (estimate, prev) {
+                w_est = filtered_estimate(w_est, s, sp, up, H, beta);
+            }
+            let st = implicit_step_horizon(s, z, H, big_h, &law.gains(phi), w_est);
+            prev = Some((s, st.u));
+            z = st.z_next;
+            s += H * (w - st.u);
+        }
+        let off = if estimate { s } else { s - big_h * w };
+        assert!(off.abs() < tol, "estimate {estimate}: s = {s}");
+    }
+    // The box.
+    let key = "Told 2 ms and predicted by fix 6, with N =";
+    let n = parse(&after(&p, key)).0;
+    let b_box = numbers_after(&p, "the largest spectral radius over the plant gains", 6);
+    let d_box = numbers_after(&p, "the true delays", 2);
+    let phi_box = numbers_after(&p, &format!("{} to {} ms and", d_box[0], d_box[1]), 3);
+    assert!(p.contains(&format!(
+        "{key} {n}, the largest spectral radius over the plant gains {}, {}, {}, {}, {} and {}, \
+         the true delays {} to {} ms and {} values of φ from {} to {} (geometric) is:",
+        b_box[0],
+        b_box[1],
+        b_box[2],
+        b_box[3],
+        b_box[4],
+        b_box[5],
+        d_box[0],
+        d_box[1],
+        phi_box[0],
+        phi_box[1],
+        phi_box[2]
+    )));
+    let b_box: Vec<f64> = b_box.iter().map(|c| parse(c).0).collect();
+    let d_box = parse(&d_box[0]).0 as usize..=parse(&d_box[1]).0 as usize;
+    let (count, lo, hi) = (
+        parse(&phi_box[0]).0 as usize,
+        parse(&phi_box[1]).0,
+        parse(&phi_box[2]).0,
+    );
+    let phis: Vec<f64> = (0..count)
+        .map(|k| lo * (hi / lo).powf(k as f64 / (count - 1) as f64))
+        .collect();
+    // None: the horizon alone; a bandwidth: the estimate at beta = 1 - e^{-wb h}.
+    let worst = |wb: Option<f64>| {
+        let mut worst: f64 = 0.0;
+        for &b in &b_box {
+            let sl = surface(b, 2, true);
+            for d in d_box.clone() {
+                for &phi in &phis {
+                    let m = match wb {
+                        None => implicit_surface_loop_matrix_horizon(&sl, phi, n, d),
+                        Some(wb) => implicit_surface_loop_matrix_estimate(
+                            &sl,
+                            phi,
+                            n,
+                            d,
+                            1.0 - (-wb * H).exp(),
+                        ),
+                    };
+                    worst = worst.max(matrix_spectral_radius(&m));
+                }
+            }
+        }
+        worst
+    };
+    let t = table(&sec, "| ω_w (1/s) |");
+    assert_eq!(t[0][1], "none");
+    assert_eq!(t[1][0], "largest radius");
+    let mut tried = Vec::new();
+    for (head, cell) in t[0][1..].iter().zip(&t[1][1..]) {
+        let wb = (head != "none").then(|| parse(head).0);
+        let r = worst(wb);
+        rounds(cell, r, &format!("(I16) largest radius at {head}"));
+        if let Some(wb) = wb {
+            tried.push((wb, r));
+        }
+    }
+    // The rule: the fastest bandwidth tried that keeps the box stable.
+    assert!(p.contains(
+        "\"None\" is the horizon alone: with `estimate_bandwidth = 0` the controller has no \
+         estimate."
+    ));
+    let key = "The rule takes the fastest bandwidth tried that keeps the box stable: ω_w =";
+    let rule = parse(&after(&p, key)).0;
+    let fastest = tried
+        .iter()
+        .filter(|x| x.1 < 1.0)
+        .map(|x| x.0)
+        .fold(0.0, f64::max);
+    assert_eq!(rule, fastest);
+    assert!(p.contains(&format!("{key} {rule}/s (β =")));
+    check_after(&p, &format!("{key} {rule}/s (β ="), 1.0 - (-rule * H).exp());
+    assert!(p.contains(&format!(
+        "{key} {rule}/s (β = {} at 1 ms).",
+        after(&p, &format!("{key} {rule}/s (β ="))
+    )));
+    let key = "The margin is thin:";
+    let wb_next = parse(&after(&p, key)).0;
+    let next_tried = tried
+        .iter()
+        .map(|x| x.0)
+        .filter(|&x| x > rule)
+        .fold(f64::INFINITY, f64::min);
+    assert!(rule < wb_next && wb_next < next_tried);
+    let at_next = worst(Some(wb_next));
+    assert!(at_next > 1.0);
+    check_after(&p, &format!("{key} {}/s gives", after(&p, key)), at_next);
+    assert!(p.contains(&format!(
+        "Both figures, N = {n} and {rule}/s, come from the design's 2 ms"
+    )));
+    // The limit loop, told 2, horizon N.
+    let key = "In the φ → ∞ limit loop of (I15) (`horizon_estimate_limit_matrix`,";
+    let g = numbers_after(&p, key, 5);
+    assert!(p.contains(&format!(
+        "{key} {} plant gains from {} to {}, true delays {} to {}) the same construction gives",
+        g[0], g[1], g[2], g[3], g[4]
+    )));
+    let (count, lo, hi) = (parse(&g[0]).0 as usize, parse(&g[1]).0, parse(&g[2]).0);
+    let gains: Vec<f64> = (0..count)
+        .map(|k| lo + (hi - lo) * k as f64 / (count - 1) as f64)
+        .collect();
+    let d_lim = parse(&g[3]).0 as usize..=parse(&g[4]).0 as usize;
+    let key = "the same construction gives";
+    let l = numbers_after(&p, key, 4);
+    assert!(p.contains(&format!(
+        "{key} {} at β = {} and {} at β = {}.",
+        l[0], l[1], l[2], l[3]
+    )));
+    let limit = |beta: f64| {
+        let mut worst: f64 = 0.0;
+        for &b in &gains {
+            for d in d_lim.clone() {
+                worst = worst.max(matrix_spectral_radius(&horizon_estimate_limit_matrix(
+                    n, b, 2, d, beta,
+                )));
+            }
+        }
+        worst
+    };
+    rounds(
+        &l[0],
+        limit(parse(&l[1]).0),
+        "(I16) limit at the first beta",
+    );
+    rounds(
+        &l[2],
+        limit(parse(&l[3]).0),
+        "(I16) limit at the second beta",
+    );
+    // beta = 0 holds the estimate: the horizon's spectrum with 0, 0 and 1 (one case here;
+    // every case in tests/implicit_estimate.rs).
+    assert!(p.contains(
+        "with β = 0 (the estimate held) its spectrum is \
+         `implicit_surface_loop_matrix_horizon`'s with 0, 0 and 1"
+    ));
+    let sl = surface(1.0, 2, true);
+    let mut with: Vec<f64> = implicit_surface_loop_matrix_estimate(&sl, 60.0, n, 1, 0.0)
+        .complex_eigenvalues()
+        .iter()
+        .map(|l| l.norm())
+        .collect();
+    let mut without: Vec<f64> = implicit_surface_loop_matrix_horizon(&sl, 60.0, n, 1)
+        .complex_eigenvalues()
+        .iter()
+        .map(|l| l.norm())
+        .collect();
+    without.extend([0.0, 0.0, 1.0]);
+    with.sort_by(f64::total_cmp);
+    without.sort_by(f64::total_cmp);
+    assert!(
+        with.iter().zip(&without).all(|(a, b)| (a - b).abs() < 1e-6),
+        "{with:?} {without:?}"
+    );
+    // The numpy tool's JSON prints the same table and the same two limits to
+    // its 4 decimals (one `"key": value` per line, json.dumps(indent=1)).
+    assert!(p.contains("and gives the same radii to its 4 decimals"));
+    let json = read("results/analysis/horizon_estimate_limit.json");
+    let kv: Vec<(&str, &str)> = json
+        .lines()
+        .filter_map(|l| {
+            let (k, v) = l.trim().trim_end_matches(',').split_once("\": ")?;
+            Some((k.trim_start_matches('"'), v))
+        })
+        .collect();
+    for (head, cell) in t[0][2..].iter().zip(&t[1][2..]) {
+        let row = kv
+            .windows(4)
+            .find(|x| {
+                x[1].0 == "bandwidth" && parse(x[1].1).0 == parse(head).0 && parse(x[0].1).0 == n
+            })
+            .unwrap_or_else(|| panic!("no JSON row for {head}/s"));
+        assert_eq!(row[3].0, "worst_radius");
+        assert_eq!(
+            format!("{:.4}", parse(row[3].1).0),
+            *cell,
+            "JSON at {head}/s"
+        );
+    }
+    for (printed, beta) in [(&l[0], &l[1]), (&l[2], &l[3])] {
+        let row = kv
+            .windows(3)
+            .find(|x| {
+                x[0].0 == "N"
+                    && parse(x[0].1).0 == n
+                    && x[1].0 == "beta"
+                    && parse(x[1].1).0 == parse(beta).0
+                    && x[2].0 == "worst_radius_true_delay_0_to_3"
+            })
+            .unwrap_or_else(|| panic!("no JSON limit row for beta {beta}"));
+        assert_eq!(
+            format!("{:.4}", parse(row[2].1).0),
+            *printed,
+            "JSON limit at beta {beta}"
+        );
+    }
 }
 
 // ---------------------------------------------------------------- the checker itself
