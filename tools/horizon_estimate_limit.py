@@ -1,6 +1,15 @@
 """Issue #19, point 4: the phi -> inf limit loop of docs/implicit_sta.md
-(I15) with a low-passed disturbance estimate in the prediction, a numpy
-prototype of the next step (not wired into the crate, not a test).
+(I15) with a low-passed disturbance estimate in the prediction, and the
+surface loop with it (I16), in numpy: the independent cross-check of the
+crate's horizon_estimate_limit_matrix and implicit_surface_loop_matrix_estimate
+(tests/implicit_estimate.rs recomputes this file's output with them).
+
+The crate computes I16's table (tests/docs_tables.rs checks the docs with
+it); this model was written apart from it, on the same state order (its
+matrices and the crate's were compared entry for entry once, equal to
+rounding; tests/implicit_estimate.rs compares every radius). Bandwidth 0 is the estimate held (beta =
+0: the matrix keeps its eigenvalue 1), not the controller's
+estimate_bandwidth = 0, which has no estimate (the horizon's loop alone).
 
 The reaching loop alone, x = h u: the ideal nominal predictor told d = 2
 periods sees s^_k = s_{k-d'} - sum_{j=1..d} x_{k-j} behind a true delay d';
