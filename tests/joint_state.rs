@@ -150,3 +150,30 @@ fn the_robust_state_keeps_its_documented_layout() {
     assert_eq!(names, expected);
     assert_eq!(names.len(), 2 + 33 * n);
 }
+
+/// `poison` is NaN iff one value is not finite, whichever of its four
+/// lanes the value falls in: each slot of an 8-wide state and of the
+/// robust state (33 wide) in turn, with +inf, -inf and NaN.
+#[test]
+fn poison_finds_a_non_finite_value_in_every_slot() {
+    use prescribed::control::pp_itsmc_robust::RobustJoint;
+    fn each_slot<J: JointState>() {
+        let w = <J as JointState>::WIDTH;
+        assert_eq!(<J as JointState>::get(&vec![0.5; w], 1, 0).poison(), 0.0);
+        for k in 0..w {
+            for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+                let mut flat = vec![0.5; w];
+                flat[k] = bad;
+                let j = <J as JointState>::get(&flat, 1, 0);
+                assert!(
+                    j.poison().is_nan(),
+                    "slot {k} = {bad}: poison {}",
+                    j.poison()
+                );
+            }
+        }
+    }
+    each_slot::<Outer>();
+    each_slot::<RobustJoint>();
+    assert_eq!(<RobustJoint as JointState>::WIDTH, 33);
+}

@@ -46,6 +46,9 @@ impl Check {
     }
 }
 
+/// The accumulators of [`JointState::poison`].
+pub type Lanes = [f64; 4];
+
 /// A field's storage: `f64`, `[f64; N]`, or a state declared with
 /// [`joint_state!`] nested in another (its fields in its own order).
 pub trait Slots: Copy + Default {
@@ -55,8 +58,10 @@ pub trait Slots: Copy + Default {
     fn put_slots(&self, out: &mut [f64], k: &mut usize, n: usize, i: usize);
     /// Reads them back.
     fn get_slots(state: &[f64], k: &mut usize, n: usize, i: usize) -> Self;
-    /// `acc + x * 0` over the values: NaN iff one of them is not finite.
-    fn poison_slots(&self, acc: f64) -> f64;
+    /// `x * 0` of each value added into four accumulators in turn (the
+    /// lanes rotate by one per value, so the adds form four independent
+    /// chains, not one): a lane is NaN iff one of its values is not finite.
+    fn poison_slots(&self, acc: Lanes) -> Lanes;
     /// The value in slot `k` of the field.
     fn at_slot(&self, k: usize) -> f64;
 }
@@ -75,8 +80,8 @@ impl Slots for f64 {
         x
     }
     #[inline(always)]
-    fn poison_slots(&self, acc: f64) -> f64 {
-        acc + self * 0.0
+    fn poison_slots(&self, acc: Lanes) -> Lanes {
+        [acc[1], acc[2], acc[3], acc[0] + self * 0.0]
     }
     #[inline(always)]
     fn at_slot(&self, _k: usize) -> f64 {
@@ -100,8 +105,8 @@ where
         std::array::from_fn(|_| f64::get_slots(state, k, n, i))
     }
     #[inline(always)]
-    fn poison_slots(&self, acc: f64) -> f64 {
-        self.iter().fold(acc, |a, x| a + x * 0.0)
+    fn poison_slots(&self, acc: Lanes) -> Lanes {
+        self.iter().fold(acc, |a, x| x.poison_slots(a))
     }
     #[inline(always)]
     fn at_slot(&self, k: usize) -> f64 {
@@ -129,10 +134,12 @@ pub trait JointState:
     fn get(state: &[f64], n: usize, i: usize) -> Self {
         Self::get_slots(state, &mut 0, n, i)
     }
-    /// NaN iff a value is not finite (one branch-free pass).
+    /// NaN iff a value is not finite (one branch-free pass; NaN is
+    /// absorbing, so the lanes' order of addition does not matter).
     #[inline(always)]
     fn poison(&self) -> f64 {
-        self.poison_slots(0.0)
+        let a = self.poison_slots([0.0; 4]);
+        (a[0] + a[1]) + (a[2] + a[3])
     }
     /// The value of slot `k` (`0..WIDTH`, layout order).
     fn slot(&self, k: usize) -> f64 {
@@ -306,7 +313,7 @@ macro_rules! joint_state {
             }
 
             #[inline(always)]
-            fn poison_slots(&self, acc: f64) -> f64 {
+            fn poison_slots(&self, acc: $crate::control::state::Lanes) -> $crate::control::state::Lanes {
                 $(let acc = $crate::control::state::Slots::poison_slots(&self.$field, acc);)*
                 acc
             }
