@@ -82,7 +82,7 @@ use crate::performance::{ErrorTransform, PerformanceFunction, TransformedError};
 /// The named ablations: each changes one fix from its default
 /// (docs/pp_itsmc_robust.md; `results/sweeps/sweep_ablation`). Conditional
 /// integration is off by default, so its ablation switches it on.
-pub const ABLATIONS: [Ablation; 11] = [
+pub const ABLATIONS: [Ablation; 12] = [
     Ablation {
         name: "leakage_off",
         keys: "leakage = 0.0",
@@ -132,6 +132,11 @@ pub const ABLATIONS: [Ablation; 11] = [
         name: "implicit_estimate_no_cap",
         keys: "reaching_discretisation = \"implicit\"\nphi_cap = 0.0\nimplicit_horizon = 3.0\nestimate_bandwidth = 50.0",
         doc: "the implicit reaching law over a horizon of 3 periods with the disturbance estimate low-passed at 50/s in its prediction (docs/implicit_sta.md, I16), with no phi cap (fix 1b off)",
+    },
+    Ablation {
+        name: "implicit_estimate_floor_no_cap",
+        keys: "reaching_discretisation = \"implicit\"\nphi_cap = 0.0\nimplicit_horizon = 3.0\nestimate_bandwidth = 50.0\nfloor_both_laws = true",
+        doc: "implicit_estimate_no_cap with fix 1c's floor the larger of the explicit law's and the edge of the loop the implicit law runs (the told delay predicted, the horizon, the estimate; docs/implicit_sta.md, I17), with no phi cap (fix 1b off)",
     },
     Ablation {
         name: "implicit_horizon_no_cap",

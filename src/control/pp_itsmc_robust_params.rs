@@ -59,6 +59,18 @@ controller_params! {
         /// [0: off].
         #[serde(skip_serializing_if = "is_zero")]
         estimate_bandwidth: f64 = 0.0,
+        /// Fix 1c's floor for the implicit law taken on both laws' loops
+        /// (`docs/implicit_sta.md`, I17): the larger of the explicit law's
+        /// delay-free edge (the capped design's floor, so that the implicit
+        /// law starts from the same gain) and the lower edge of the loop the
+        /// implicit law runs: the measurement `delay_prediction` periods old
+        /// and predicted by fix 6 (its `prediction_bandwidth`), the law over
+        /// `implicit_horizon` and, with `estimate_bandwidth > 0`, the
+        /// estimate in its prediction. Only with
+        /// `reaching_discretisation = "implicit"` [false: the implicit
+        /// law's delay-free edge].
+        #[serde(skip_serializing_if = "is_false")]
+        floor_both_laws: bool = false,
         /// Fix 1a, leakage (sigma-modification) lambda of the adaptation, 1/s:
         /// `phi' = eta 1{|s| >= delta_s} - lambda (phi - phi0)` [0].
         leakage: f64 = 0.02,
@@ -134,6 +146,11 @@ fn is_one(x: &f64) -> bool {
 /// Whether `x` is 0 (an option off, not written out).
 fn is_zero(x: &f64) -> bool {
     *x == 0.0
+}
+
+/// Whether `x` is false (an option off, not written out).
+fn is_false(x: &bool) -> bool {
+    !*x
 }
 
 impl PpItsmcRobustParams {
@@ -309,6 +326,15 @@ impl LawParams for PpItsmcRobustParams {
                 self.estimate_bandwidth,
                 "applies only with reaching_discretisation = \"implicit\" (the estimate enters the \
                  implicit law's prediction; docs/implicit_sta.md, I16)",
+            ));
+        }
+        if self.floor_both_laws && self.reaching_discretisation != ReachingDiscretisation::Implicit
+        {
+            return Err(Error::invalid(
+                "floor_both_laws",
+                true,
+                "applies only with reaching_discretisation = \"implicit\" (the explicit law's floor \
+                 and the implicit loop's as run; docs/implicit_sta.md, I17)",
             ));
         }
         if self.reaching_discretisation == ReachingDiscretisation::Implicit {

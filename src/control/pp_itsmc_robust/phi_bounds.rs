@@ -7,6 +7,8 @@
 //!                                (super::super::sampled_data), h the call's period
 //! 1c  phi >= phi_f,i = max(phi0,i, lower edge of the stable band of the
 //!                      delay-free sampled surface loop for b_min at h_d)
+//!                      (I17, `floor_both_laws`: and of the loop the implicit
+//!                      law runs, its told delay predicted, horizon, estimate)
 //! ```
 //!
 //! The cap is off with `phi_cap = 0` (`x* = inf`); the floor with
@@ -17,7 +19,7 @@ use super::super::implicit_sta;
 use super::super::pp_itsmc_robust_params::PpItsmcRobustParams;
 use super::super::reaching_law::ReachingDiscretisation;
 use super::super::sampled_data;
-use super::super::surface_loop::SurfaceLoop;
+use super::super::surface_loop::{stable_intervals, SurfaceLoop};
 use crate::error::{Error, Result};
 
 /// The bounds of phi, fixed when the law is designed.
@@ -79,6 +81,13 @@ impl PhiBounds {
 /// smallest phi0 and the delay-free fast loop's limit (times `phi_cap` when
 /// the cap is on); an `Err` naming `plant_gain_min` when no phi there is
 /// stable. A cap lowered by a delay below the floor wins at run time.
+///
+/// With the implicit law and `floor_both_laws` (I17) the floor is the larger
+/// of two edges: the explicit law's delay-free one (the capped design's
+/// floor, so the implicit law starts from the same gain) and the edge of
+/// the loop the implicit law runs (`delay_prediction` periods predicted by
+/// fix 6, its horizon and, with `estimate_bandwidth > 0`, the estimate:
+/// [`implicit_sta::implicit_surface_loop_matrix_estimate`]).
 pub fn phi_floor(p: &PpItsmcRobustParams) -> Result<Vec<f64>> {
     if p.plant_gain_min >= 1.0 {
         return Ok(p.phi0.clone());
@@ -91,21 +100,56 @@ pub fn phi_floor(p: &PpItsmcRobustParams) -> Result<Vec<f64>> {
     } else {
         free
     };
+    let implicit = p.reaching_discretisation == ReachingDiscretisation::Implicit;
+    let floor = if implicit && p.floor_both_laws {
+        lower_edge(p, lo, hi, false, false)?.max(lower_edge(p, lo, hi, true, true)?)
+    } else {
+        lower_edge(p, lo, hi, implicit, false)?
+    };
+    Ok(p.phi0.iter().map(|&x| x.max(floor)).collect())
+}
+
+/// The lower edge of the first stable band in `[lo, hi]` of the sampled
+/// surface loop for b_min at `design_period`, with the `implicit` law or the
+/// explicit one, delay-free or (`as_run`, I17) with the told delay predicted,
+/// the horizon and the estimate.
+fn lower_edge(
+    p: &PpItsmcRobustParams,
+    lo: f64,
+    hi: f64,
+    implicit: bool,
+    as_run: bool,
+) -> Result<f64> {
+    let h = p.design_period;
     let lp = SurfaceLoop {
         kp: p.kp,
         alpha20: p.alpha20,
         alpha40: p.alpha40,
         h,
         plant_gain: p.plant_gain_min,
-        delay: 0,
-        predicted: false,
-        bandwidth: 0.0,
+        delay: if as_run { p.delay_prediction } else { 0 },
+        predicted: as_run && p.delay_prediction > 0,
+        bandwidth: if as_run { p.prediction_bandwidth } else { 0.0 },
     };
     // The implicit law's loop has its own band (docs/implicit_sta.md, I14):
     // the same floor from the continuous loop, no upper edge.
     let bands = if hi <= lo {
         Vec::new()
-    } else if p.reaching_discretisation == ReachingDiscretisation::Implicit {
+    } else if implicit && as_run && p.estimate_bandwidth > 0.0 {
+        // (I17) with the estimate of (I16) in the law's prediction.
+        let beta = 1.0 - (-p.estimate_bandwidth * h).exp();
+        stable_intervals(lo, hi, 200, |phi| {
+            sampled_data::matrix_spectral_radius(
+                &implicit_sta::implicit_surface_loop_matrix_estimate(
+                    &lp,
+                    phi,
+                    p.implicit_horizon,
+                    lp.delay,
+                    beta,
+                ),
+            ) < 1.0
+        })
+    } else if implicit {
         implicit_sta::implicit_stable_phi(&lp, lo, hi, 200, p.implicit_horizon)
     } else {
         lp.stable_phi(lo, hi, 200)
@@ -120,5 +164,5 @@ pub fn phi_floor(p: &PpItsmcRobustParams) -> Result<Vec<f64>> {
             ),
         ));
     };
-    Ok(p.phi0.iter().map(|&x| x.max(floor)).collect())
+    Ok(floor)
 }
