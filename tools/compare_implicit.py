@@ -16,13 +16,14 @@ at most the torque limit on the reference:
 steady-state RMS error, TV(tau)/s and peak torque, and the samples one
 form kept and the other did not.
 
-    python tools/compare_implicit.py EXPLICIT_ROOT IMPLICIT_ROOT OUT [--variant horizon|estimate] [eval_X ...]
+    python tools/compare_implicit.py EXPLICIT_ROOT IMPLICIT_ROOT OUT [--variant horizon|estimate|floor] [eval_X ...]
 
 with ``EXPLICIT_ROOT/eval_X/summary.csv`` and
 ``IMPLICIT_ROOT/eval_X_implicit/summary.csv`` (with ``--variant horizon``:
 ``eval_X_horizon``, the implicit law over I15's 3-period horizon; with
 ``--variant estimate``: ``eval_X_estimate``, that with I16's low-passed
-disturbance estimate).
+disturbance estimate; with ``--variant floor``: ``eval_X_floor``, that with
+I17's floor of both laws).
 """
 
 from __future__ import annotations
@@ -56,6 +57,9 @@ VARIANTS = {
     "estimate": ("The implicit reaching law over a 3-period horizon with a low-passed disturbance estimate (no phi cap)",
                  "the declared ablation `implicit_estimate_no_cap`: `implicit_horizon = 3` and "
                  "`estimate_bandwidth = 50`, I16's rules (docs/implicit_sta.md), no phi cap"),
+    "floor": ("The implicit reaching law over a 3-period horizon with the estimate and the floor of both laws (no phi cap)",
+              "the declared ablation `implicit_estimate_floor_no_cap`: `implicit_estimate_no_cap` with "
+              "`floor_both_laws = true`, I17's floor (docs/implicit_sta.md), no phi cap"),
 }
 
 
