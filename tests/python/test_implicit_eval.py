@@ -10,11 +10,17 @@
   count and design, every shared parameter's draw and the noise seed equal
   sample by sample, pp_itsmc_robust alone with its declared ablation
   (``implicit_no_cap``, ``implicit_horizon_no_cap``,
-  ``implicit_estimate_no_cap``), and the same criterion written in the file.
+  ``implicit_estimate_no_cap``, ``implicit_estimate_floor_no_cap``), and the
+  same criterion written in the file.
+- The second fresh seeds (``eval_fresh2_X`` and its ``_floor`` copy): each
+  pair shares ``eval_X``'s family, cells and design on a seed no other file
+  uses, sample by sample, with the variant's criterion the explicit form's
+  kept fraction as committed in its results.
 """
 
 from __future__ import annotations
 
+import math
 import tomllib
 from pathlib import Path
 
@@ -50,9 +56,10 @@ def test_the_key_through_the_bindings():
 
 
 #: Each variant's file suffix and the ablation it runs (docs/implicit_sta.md:
-#: the plain form, I15's horizon, I16's horizon with the estimate).
+#: the plain form, I15's horizon, I16's horizon with the estimate, and that
+#: with I17's floor of both laws).
 VARIANTS = {"implicit": "implicit_no_cap", "horizon": "implicit_horizon_no_cap",
-            "estimate": "implicit_estimate_no_cap"}
+            "estimate": "implicit_estimate_no_cap", "floor": "implicit_estimate_floor_no_cap"}
 
 
 @pytest.mark.parametrize("variant", sorted(VARIANTS))
@@ -129,6 +136,39 @@ def test_the_fresh_seed_pair_runs_the_same_samples():
         "ablation": {"dist": "grid", "values": ["implicit_estimate_no_cap"]}}
     for i in range(0, base.samples, 9):
         a, b = draw_sample(base, i), draw_sample(est, i)
+        assert a.noise_seed == b.noise_seed
+        for p in base.params:
+            assert np.array_equal(a.values[p.name], b.values[p.name]), (i, p.name)
+
+
+@pytest.mark.parametrize("name", EVALS)
+def test_the_second_fresh_seed_pairs_run_the_same_samples(name):
+    """eval_fresh2_X (the capped explicit form) and eval_fresh2_X_floor share
+    eval_X's family, cells and design on a seed of their own, sample by
+    sample; the variant's criterion is the explicit form's committed kept
+    fraction (rounded down to 4 digits)."""
+    import json
+
+    base = load_sweep_config(CONFIGS / f"eval_fresh2_{name[5:]}.toml")
+    var = load_sweep_config(CONFIGS / f"eval_fresh2_{name[5:]}_floor.toml")
+    ref = load_sweep_config(CONFIGS / f"{name}.toml")
+    others = {load_sweep_config(p).seed for p in CONFIGS.glob("*.toml")
+              if p.stem.startswith(("eval_", "sweep_", "train_")) and not p.stem.startswith(f"eval_fresh2_{name[5:]}")}
+    assert base.seed == var.seed and base.seed not in others
+    assert (base.samples, base.grid_size) == (var.samples, var.grid_size) == (ref.samples, ref.grid_size)
+    stems = (name, f"eval_fresh2_{name[5:]}", f"eval_fresh2_{name[5:]}_floor")
+    raw = {n: tomllib.loads((CONFIGS / f"{n}.toml").read_text(encoding="utf-8")) for n in stems}
+    assert raw[stems[0]]["design"] == raw[stems[1]]["design"] == raw[stems[2]]["design"]
+    assert raw[stems[0]]["params"] == raw[stems[1]]["params"]
+    assert raw[stems[2]]["params"]["pp_itsmc_robust"] == {
+        "ablation": {"dist": "grid", "values": ["implicit_estimate_floor_no_cap"]}}
+    assert base.controllers == var.controllers == ("pp_itsmc_robust",)
+    explicit = json.loads((ROOT / "results" / "sweeps" / f"eval_fresh2_{name[5:]}" / "results.json")
+                          .read_text(encoding="utf-8"))["stats"]["PP-ITSMC-ROBUST"]
+    assert var.expect is not None and var.expect["controller"] == "pp_itsmc_robust"
+    assert var.expect["kept_fraction_min"] == math.floor(explicit["held"] / explicit["runs"] * 1e4) / 1e4
+    for i in range(0, base.samples, 7):
+        a, b = draw_sample(base, i), draw_sample(var, i)
         assert a.noise_seed == b.noise_seed
         for p in base.params:
             assert np.array_equal(a.values[p.name], b.values[p.name]), (i, p.name)
