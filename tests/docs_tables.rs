@@ -1214,3 +1214,74 @@ fn robust_the_recursion_and_the_bounds() {
         delay_predictor::MAX_DELAY as f64,
     );
 }
+
+/// docs/implicit_sta.md (I17): the floors and radii of the table, from the
+/// controller's own floor (`PpItsmcRobust::phi_low`) and the loop it runs.
+#[test]
+fn implicit_the_floor_of_both_laws() {
+    use prescribed::control::{PpItsmcRobust, PpItsmcRobustParams, ReachingDiscretisation};
+    use std::sync::Arc;
+    let sec = section(IMPLICIT, "## The floor of both laws (I17)");
+    let t = table(&sec, "| loop at b_min = 0.28, told 2 ms, N = 3 |");
+    assert_eq!(t[0][1..], ["estimate off", "estimate at 50/s"]);
+    let arm = Arc::new(prescribed::model::SerialChain::default_arm());
+    let floor = |p: PpItsmcRobustParams| PpItsmcRobust::new(arm.clone(), p).unwrap().phi_low()[0];
+    let design = |wb: f64, both: bool| PpItsmcRobustParams {
+        reaching_discretisation: ReachingDiscretisation::Implicit,
+        phi_cap: 0.0,
+        implicit_horizon: 3.0,
+        estimate_bandwidth: wb,
+        floor_both_laws: both,
+        plant_gain_min: 0.28,
+        delay_prediction: 2,
+        ..Default::default()
+    };
+    let sl = surface(0.28, 2, true);
+    let radius = |wb: f64, phi: f64| {
+        let m = if wb > 0.0 {
+            implicit_surface_loop_matrix_estimate(&sl, phi, 3.0, 2, 1.0 - (-wb * H).exp())
+        } else {
+            implicit_surface_loop_matrix_horizon(&sl, phi, 3.0, 2)
+        };
+        matrix_spectral_radius(&m)
+    };
+    let explicit = floor(PpItsmcRobustParams {
+        plant_gain_min: 0.28,
+        delay_prediction: 2,
+        ..Default::default()
+    });
+    for (col, wb) in [(1, 0.0), (2, 50.0)] {
+        let free = floor(design(wb, false));
+        let edge = first_stable_from(free, |phi| radius(wb, phi));
+        let values = [
+            free,
+            radius(wb, free),
+            edge,
+            explicit,
+            floor(design(wb, true)),
+        ];
+        for (row, x) in t[1..].iter().zip(values) {
+            rounds(&row[col], x, &format!("(I17) {} wb {wb}", row[0]));
+        }
+    }
+}
+
+/// The lower edge of the first stable stretch above `lo` (radius < 1), on
+/// a fine geometric grid refined by bisection.
+fn first_stable_from(lo: f64, radius: impl Fn(f64) -> f64) -> f64 {
+    let (mut a, mut b) = (lo, lo);
+    while radius(b) >= 1.0 {
+        a = b;
+        b *= 1.001;
+        assert!(b < 1e3 * lo, "no stable phi above {lo}");
+    }
+    while (b - a) > 1e-10 * b {
+        let m = 0.5 * (a + b);
+        if radius(m) >= 1.0 {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    b
+}
