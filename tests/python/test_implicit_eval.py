@@ -141,7 +141,12 @@ def test_the_fresh_seed_pair_runs_the_same_samples():
             assert np.array_equal(a.values[p.name], b.values[p.name]), (i, p.name)
 
 
-@pytest.mark.parametrize("name", EVALS)
+#: The evaluations run again on the second fresh seeds: the four above and the
+#: two stress families (lag, coloured noise) no earlier variant ran on.
+FRESH2 = EVALS + ["eval_stress_lag", "eval_stress_colour"]
+
+
+@pytest.mark.parametrize("name", FRESH2)
 def test_the_second_fresh_seed_pairs_run_the_same_samples(name):
     """eval_fresh2_X (the capped explicit form) and eval_fresh2_X_floor share
     eval_X's family, cells and design on a seed of their own, sample by
