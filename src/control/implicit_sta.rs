@@ -531,22 +531,46 @@ pub fn implicit_surface_loop_matrix_horizon(
     horizon: f64,
     true_delay: usize,
 ) -> DMatrix<f64> {
-    let (a2, a4, h, _) = sl.gains(phi);
-    let big_h = horizon * h;
-    let c = 1.0 + big_h * a2 + big_h * big_h * a4;
-    let kp = sl.kp;
+    let law = HorizonLaw::new(sl, phi, horizon);
     // The implicit law's rows.
     sl.matrix_with(phi, true_delay, |rows| {
-        let n = rows.s.len();
+        law.rows(rows.s, rows.zeta, rows.v_seen)
+    })
+}
+
+/// The linear implicit law over the horizon `H = horizon h` at phi (I15):
+/// Kp, `c = 1 + H a2 + H^2 a4` and `H`.
+struct HorizonLaw {
+    kp: f64,
+    c: f64,
+    big_h: f64,
+}
+
+impl HorizonLaw {
+    fn new(sl: &super::surface_loop::SurfaceLoop, phi: f64, horizon: f64) -> Self {
+        let (a2, a4, h, _) = sl.gains(phi);
+        let big_h = horizon * h;
+        HorizonLaw {
+            kp: sl.kp,
+            c: 1.0 + big_h * a2 + big_h * big_h * a4,
+            big_h,
+        }
+    }
+
+    /// Its rows from the predicted surface `sp` (rows over the loop's
+    /// state): `y = (sp - H zeta) / c`, `u = -Kp v - (sp - y) / H`; `(u, y)`.
+    fn rows(&self, sp: &[f64], zeta: &[f64], v_seen: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        let (c, big_h) = (self.c, self.big_h);
+        let n = sp.len();
         let mut y = vec![0.0; n];
-        axpy(&mut y, 1.0 / c, rows.s);
-        axpy(&mut y, -big_h / c, rows.zeta);
+        axpy(&mut y, 1.0 / c, sp);
+        axpy(&mut y, -big_h / c, zeta);
         let mut u = vec![0.0; n];
-        axpy(&mut u, -kp, rows.v_seen);
-        axpy(&mut u, -1.0 / big_h, rows.s);
+        axpy(&mut u, -self.kp, v_seen);
+        axpy(&mut u, -1.0 / big_h, sp);
         axpy(&mut u, 1.0 / big_h, &y);
         (u, y)
-    })
+    }
 }
 
 /// The sampled surface loop of [`implicit_surface_loop_matrix_horizon`] with
@@ -580,10 +604,7 @@ pub fn implicit_surface_loop_matrix_estimate(
     true_delay: usize,
     beta: f64,
 ) -> DMatrix<f64> {
-    let (a2, a4, h, _) = sl.gains(phi);
-    let big_h = horizon * h;
-    let c = 1.0 + big_h * a2 + big_h * big_h * a4;
-    let kp = sl.kp;
+    let law = HorizonLaw::new(sl, phi, horizon);
     sl.matrix_with_extra(phi, true_delay, 3, |rows| {
         let n = rows.s.len();
         let (s_prev, x_prev, e_prev) = (&rows.extra[0], &rows.extra[1], &rows.extra[2]);
@@ -597,13 +618,7 @@ pub fn implicit_surface_loop_matrix_estimate(
         // The prediction at the horizon's end: s + H w = s + N e.
         let mut sp = rows.s.to_vec();
         axpy(&mut sp, horizon, &e);
-        let mut y = vec![0.0; n];
-        axpy(&mut y, 1.0 / c, &sp);
-        axpy(&mut y, -big_h / c, rows.zeta);
-        let mut u = vec![0.0; n];
-        axpy(&mut u, -kp, rows.v_seen);
-        axpy(&mut u, -1.0 / big_h, &sp);
-        axpy(&mut u, 1.0 / big_h, &y);
+        let (u, y) = law.rows(&sp, rows.zeta, rows.v_seen);
         // h u_ar = (sp - y) / N.
         let mut x_next = vec![0.0; n];
         axpy(&mut x_next, 1.0 / horizon, &sp);
