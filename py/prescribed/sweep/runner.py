@@ -32,7 +32,6 @@ import json
 import math
 import os
 import platform
-import shutil
 import signal
 import socket
 import sys
@@ -58,6 +57,8 @@ from ..instep import layout
 from ..plant import MujocoPlant
 from ..resources import display_path
 from . import plants
+from .folder import (MANIFEST, SHARD_DIR, STASH_DIR, WORST_DIR, drop_stash, recover_stash, restore, stash, stash_note,
+                     sweep_files, unlink_files)
 from .config import CONTROLLER_LABELS, SweepConfig, load_sweep_config
 from .sampling import draw_sample
 from .summary import METRICS, read_summary, summary_rows, write_summary
@@ -65,20 +66,8 @@ from .summary import METRICS, read_summary, summary_rows, write_summary
 __all__ = ["MODES", "SweepResult", "run_shard", "run_sweep", "shard_path", "load_shard", "SweepInterrupted"]
 
 MODES = ("batch", "serial", "dask")
-MANIFEST = "sweep.json"
 #: This run's mode, timings and machine (not committed; results.json is machine-independent).
 RUN_INFO = "run.json"
-SHARD_DIR = "shards"
-WORST_DIR = "worst"
-#: Inside ``out``: the previous sweep's files while an ``--overwrite`` run
-#: replaces them (see :func:`_prepare`).
-STASH_DIR = ".previous"
-#: Files on their way between ``out`` and the stash (a kill there: moved back).
-_STASH_MOVING = STASH_DIR + ".incomplete"
-#: A stash being removed (a kill there: removed by the next run).
-_STASH_OBSOLETE = STASH_DIR + ".obsolete"
-#: Sweep outputs the CLI writes beside run_sweep's (not in rio.RESULT_PATTERNS).
-_EXTRA_OUTPUTS = ("comparison.md",)
 _SHARD_LOCK = threading.Lock()  # the in-step controller is process-wide
 
 
@@ -482,106 +471,13 @@ def _manifest(cfg: SweepConfig) -> dict[str, Any]:
     }
 
 
-def _sweep_files(root: Path) -> list[Path]:
-    """The files of a sweep in folder ``root``, relative to it: its
-    top-level results (:data:`prescribed.io.RESULT_PATTERNS`, the manifest
-    among them, and ``comparison.md``), then its shards and the worst cases'
-    logs and MJCF, the manifest last (removed in this order, every moment
-    leaves a resumable folder)."""
-    top = {p.name for pat in (*rio.RESULT_PATTERNS, *_EXTRA_OUTPUTS) for p in root.glob(pat) if p.is_file()}
-    files = [Path(n) for n in sorted(top - {MANIFEST})]
-    files += [p.relative_to(root) for p in sorted((root / WORST_DIR).glob("*.csv"))
-              + sorted((root / WORST_DIR).glob("*.xml")) if p.is_file()]
-    files += [p.relative_to(root) for p in sorted((root / SHARD_DIR).glob("shard-*.npz")) if p.is_file()]
-    return files + ([Path(MANIFEST)] if MANIFEST in top else [])
-
-
-def _files_under(root: Path) -> list[Path]:
-    return sorted(p.relative_to(root) for p in root.rglob("*") if p.is_file() or p.is_symlink())
-
-
-def _move(src: Path, dst: Path, files: list[Path]) -> None:
-    """Rename each of ``files`` (relative) from ``src`` to ``dst``, keeping
-    relative paths; then ``fsync`` every folder involved."""
-    dirs = {src, dst}
-    for rel in files:
-        (dst / rel).parent.mkdir(parents=True, exist_ok=True)
-        os.rename(src / rel, dst / rel)
-        dirs |= {(src / rel).parent, (dst / rel).parent}
-    for d in sorted(dirs, key=lambda d: len(d.parts), reverse=True):
-        rio._fsync_dir(d)
-
-
-def _unlink(root: Path, files: list[Path]) -> None:
-    for rel in files:
-        (root / rel).unlink()
-    for d in {root, root / SHARD_DIR, root / WORST_DIR}:
-        rio._fsync_dir(d)
-
-
-def _recover_stash(out: Path) -> None:
-    """Finish what a kill left half-done: files on their way to or from the
-    stash (``.previous.incomplete``; the folder then holds none of the new
-    run's files) go back into ``out``, a stash being removed is removed."""
-    moving = out / _STASH_MOVING
-    if moving.is_dir():
-        _move(moving, out, _files_under(moving))
-        shutil.rmtree(moving)
-        rio._fsync_dir(out)
-    obsolete = out / _STASH_OBSOLETE
-    if obsolete.is_dir():
-        shutil.rmtree(obsolete)
-        rio._fsync_dir(out)
-
-
-def _stash(out: Path) -> bool:
-    """Move the sweep in ``out`` into the stash; False if it holds none."""
-    files = _sweep_files(out)
-    if not files:
-        return False
-    moving = out / _STASH_MOVING
-    moving.mkdir()
-    try:
-        _move(out, moving, files)
-        os.rename(moving, out / STASH_DIR)  # the stash is complete
-        rio._fsync_dir(out)
-    except BaseException:
-        _recover_stash(out)
-        raise
-    return True
-
-
-def _restore(out: Path) -> None:
-    """The failed run's files removed, the stash moved back."""
-    _unlink(out, _sweep_files(out))  # a kill in here: the state of a killed --overwrite run
-    os.rename(out / STASH_DIR, out / _STASH_MOVING)
-    rio._fsync_dir(out)
-    _recover_stash(out)
-
-
-def _drop_stash(out: Path) -> None:
-    """The sweep in ``out`` is complete: the stash goes."""
-    if (out / STASH_DIR).is_dir():
-        os.rename(out / STASH_DIR, out / _STASH_OBSOLETE)
-        rio._fsync_dir(out)
-        _recover_stash(out)
-
-
-def _stash_note(out: Path) -> str:
-    stash = out / STASH_DIR
-    if not stash.is_dir():
-        return ""
-    return (f"; {stash} holds the sweep a killed --overwrite run was replacing (removed when a --resume or "
-            "--overwrite run completes, put back when an --overwrite run fails)")
-
-
 def _prepare(out: Path, cfg: SweepConfig, resume: bool, overwrite: bool) -> bool:
     """Check ``out`` for this run and write its manifest; return whether an
     ``--overwrite`` run has set the previous sweep aside, to be put back if
-    it fails (:func:`_restore`) and removed when it completes
-    (:func:`_drop_stash`).
+    it fails (:func:`restore`) and removed when it completes
+    (:func:`drop_stash`).
 
-    ``--overwrite`` moves the previous sweep's files (:func:`_sweep_files`:
+    ``--overwrite`` moves the previous sweep's files (:func:`sweep_files`:
     results, shards, worst cases, manifest) into ``out/.previous/`` first,
     so a kill from here on leaves this sweep's manifest and shards
     (resumable) and the stash, never its results beside the previous
@@ -592,7 +488,7 @@ def _prepare(out: Path, cfg: SweepConfig, resume: bool, overwrite: bool) -> bool
     out = Path(out)
     man = out / MANIFEST
     if out.is_dir():
-        _recover_stash(out)
+        recover_stash(out)
     kept = (out / STASH_DIR).is_dir()
     stashed = False
     if resume and man.is_file():
@@ -603,30 +499,30 @@ def _prepare(out: Path, cfg: SweepConfig, resume: bool, overwrite: bool) -> bool
                        else "the configuration, experiment or MJCF changed")
                 raise SweepError(
                     f"{out}: cannot resume: the sweep there has {key} = {old.get(key)!r}, this one "
-                    f"{_manifest(cfg)[key]!r} ({why}); use --overwrite or another --out{_stash_note(out)}"
+                    f"{_manifest(cfg)[key]!r} ({why}); use --overwrite or another --out{stash_note(out)}"
                 )
         rio.prepare_output_dir(out, overwrite=True)
     else:
         shards = sorted((out / SHARD_DIR).glob("shard-*.npz")) if (out / SHARD_DIR).is_dir() else []
         if resume and shards:
             raise SweepError(f"{out}: cannot resume: shard files without a {MANIFEST}; use --overwrite"
-                             + _stash_note(out))
+                             + stash_note(out))
         try:
             rio.prepare_output_dir(out, overwrite=overwrite or resume)
         except rio.OutputExistsError as exc:
-            raise rio.OutputExistsError(f"{exc} (or --resume to continue a sweep){_stash_note(out)}") from None
+            raise rio.OutputExistsError(f"{exc} (or --resume to continue a sweep){stash_note(out)}") from None
         if shards and not overwrite:
             raise rio.OutputExistsError(f"{out} holds shard files; pass --resume, --overwrite or another --out"
-                                        + _stash_note(out))
+                                        + stash_note(out))
         if kept and not (overwrite or resume):
             raise rio.OutputExistsError(f"{out} holds a sweep set aside; pass --resume, --overwrite or another "
-                                        f"--out{_stash_note(out)}")
+                                        f"--out{stash_note(out)}")
         if overwrite:
             if kept:  # a killed --overwrite run's files: discardable, the stash is the last complete sweep
-                _unlink(out, _sweep_files(out))
+                unlink_files(out, sweep_files(out))
                 stashed = True
             else:
-                stashed = _stash(out)
+                stashed = stash(out)
     try:
         (out / SHARD_DIR).mkdir(parents=True, exist_ok=True)
         for tmp in (out / SHARD_DIR).glob(".shard-*.tmp"):  # left by a kill during a write
@@ -640,9 +536,9 @@ def _prepare(out: Path, cfg: SweepConfig, resume: bool, overwrite: bool) -> bool
 
 
 def _put_back(out: Path, exc: BaseException) -> None:
-    """A failed ``--overwrite`` run: :func:`_restore`, and ``exc`` (and
+    """A failed ``--overwrite`` run: :func:`restore`, and ``exc`` (and
     stderr) says so."""
-    _restore(out)
+    restore(out)
     note = f"the previous sweep's files in {out} were restored (this run's were removed)"
     exc.add_note(note)
     print(f"note: {note}", file=sys.stderr)
@@ -761,7 +657,7 @@ def run_sweep(
         if stashed:
             _put_back(out, exc)
         raise
-    _drop_stash(out)  # every file of the sweep is written
+    drop_stash(out)  # every file of the sweep is written
     return result
 
 
