@@ -16,6 +16,7 @@ use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use serde::{Deserialize, Serialize};
 
 use super::rotation;
+use super::shape::{self, Along, LinkShape, Turn};
 use crate::error::{rule, Error, Result};
 
 /// One link of the chain, with the revolute joint that moves it.
@@ -108,6 +109,8 @@ pub(crate) struct LinkData {
     pub armature: f64,
     pub damping: f64,
     pub frictionloss: f64,
+    /// Which of the constants above have exact zeros the recursions skip.
+    pub shape: shape::LinkShape,
 }
 
 /// A validated serial chain of revolute joints.
@@ -333,10 +336,20 @@ fn validate_link(i: usize, link: &Link) -> Result<LinkData> {
         ));
     }
     let com = Vector3::from(link.com);
+    let origin = Vector3::from(link.origin);
+    let fixed_is_identity = fixed == Matrix3::identity();
+    let basis_axis = rotation::BasisAxis::of(&(axis / norm));
+    let [_, _, _, ixy, ixz, iyz] = link.inertia;
+    let shape = LinkShape {
+        turn: basis_axis.filter(|_| fixed_is_identity).map(Turn),
+        origin: Along::of(&origin),
+        com: Along::of(&com),
+        diagonal_inertia: ixy == 0.0 && ixz == 0.0 && iyz == 0.0,
+    };
     Ok(LinkData {
-        origin: Vector3::from(link.origin),
-        fixed_is_identity: fixed == Matrix3::identity(),
-        basis_axis: rotation::BasisAxis::of(&(axis / norm)),
+        origin,
+        fixed_is_identity,
+        basis_axis,
         fixed,
         axis: axis / norm,
         mass: link.mass,
@@ -348,5 +361,6 @@ fn validate_link(i: usize, link: &Link) -> Result<LinkData> {
         armature: link.armature,
         damping: link.damping,
         frictionloss: link.frictionloss,
+        shape,
     })
 }

@@ -10,6 +10,7 @@ use nalgebra::{DMatrix, Matrix3, Vector3};
 
 use super::chain::SerialChain;
 use super::rotation;
+use super::shape;
 
 /// Scratch space for the recursions, sized for one chain.
 #[derive(Debug, Clone)]
@@ -108,22 +109,41 @@ impl SerialChain {
         for i in 0..n {
             let l = &data[i];
             let r = &rot[i];
+            let sh = l.shape;
             let qdi = qd.map_or(0.0, |v| v[i]);
             let qddi = qdd.map_or(0.0, |v| v[i]);
             // Parent quantities in this link's frame: R^T v without forming R^T.
-            let wp = r.tr_mul(&omega_prev);
-            let spin = l.axis * qdi;
+            let tr_mul = |v: &Vector3<f64>| match sh.turn {
+                Some(t) => t.tr_mul(r, v),
+                None => r.tr_mul(v),
+            };
+            let wp = tr_mul(&omega_prev);
+            let (spin, spin_accel, spin_cross) = match sh.turn {
+                Some(t) => {
+                    let spin = t.axis_times(qdi);
+                    (spin, t.axis_times(qddi), t.cross_axis(&wp, &spin))
+                }
+                None => {
+                    let spin = l.axis * qdi;
+                    (spin, l.axis * qddi, wp.cross(&spin))
+                }
+            };
             let omega = wp + spin;
-            let alpha = r.tr_mul(&alpha_prev) + l.axis * qddi + wp.cross(&spin);
-            let accel = r.tr_mul(
+            let alpha = tr_mul(&alpha_prev) + spin_accel + spin_cross;
+            let accel = tr_mul(
                 &(accel_prev
-                    + alpha_prev.cross(&l.origin)
-                    + omega_prev.cross(&omega_prev.cross(&l.origin))),
+                    + shape::cross_along(&alpha_prev, &l.origin, sh.origin)
+                    + omega_prev.cross(&shape::cross_along(&omega_prev, &l.origin, sh.origin))),
             );
-            let acom = accel + alpha.cross(&l.com) + omega.cross(&omega.cross(&l.com));
+            let acom = accel
+                + shape::cross_along(&alpha, &l.com, sh.com)
+                + omega.cross(&shape::cross_along(&omega, &l.com, sh.com));
             let f = acom * l.mass;
             force[i] = f;
-            moment[i] = l.inertia * alpha + omega.cross(&(l.inertia * omega)) + l.com.cross(&f);
+            let inertia = |v: &Vector3<f64>| shape::inertia_mul(&l.inertia, sh.diagonal_inertia, v);
+            moment[i] = inertia(&alpha)
+                + omega.cross(&inertia(&omega))
+                + shape::along_cross(&l.com, sh.com, &f);
             omega_prev = omega;
             alpha_prev = alpha;
             accel_prev = accel;
@@ -134,15 +154,26 @@ impl SerialChain {
         for i in (0..n).rev() {
             let l = &data[i];
             let (f_c, n_c) = if i + 1 < n {
-                let rc = &rot[i + 1];
-                let fc = rc * f_child;
-                (fc, rc * n_child + data[i + 1].origin.cross(&fc))
+                let (rc, child) = (&rot[i + 1], &data[i + 1]);
+                let mul = |v: &Vector3<f64>| match child.shape.turn {
+                    Some(t) => t.mul(rc, v),
+                    None => rc * v,
+                };
+                let fc = mul(&f_child);
+                (
+                    fc,
+                    mul(&n_child) + shape::along_cross(&child.origin, child.shape.origin, &fc),
+                )
             } else {
                 (Vector3::zeros(), Vector3::zeros())
             };
             let f = force[i] + f_c;
             let m = moment[i] + n_c;
-            tau[i] = l.axis.dot(&m) + qdd.map_or(0.0, |v| l.armature * v[i]);
+            let axis_m = match l.shape.turn {
+                Some(t) => t.axis_dot(&m),
+                None => l.axis.dot(&m),
+            };
+            tau[i] = axis_m + qdd.map_or(0.0, |v| l.armature * v[i]);
             if l.damping != 0.0 || l.frictionloss != 0.0 {
                 tau[i] += qd.map_or(0.0, |v| joint_friction(l.damping, l.frictionloss, v[i]));
             }
@@ -314,5 +345,125 @@ fn link_rotations(data: &[super::chain::LinkData], q: &[f64], rot: &mut [Matrix3
         } else {
             l.turn(&l.fixed, qi)
         };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::chain::Link;
+    use super::super::shape::LinkShape;
+    use super::*;
+    use proptest::prelude::*;
+
+    /// The same chain with every shortcut of [`shape`] turned off.
+    fn general(chain: &SerialChain) -> SerialChain {
+        let mut c = chain.clone();
+        for l in &mut c.data {
+            l.shape = LinkShape::GENERAL;
+        }
+        c
+    }
+
+    /// A vector that is zero, on one axis, or anywhere.
+    fn vector(scale: f64) -> impl Strategy<Value = [f64; 3]> {
+        let x = move || -scale..scale;
+        prop_oneof![
+            Just([0.0; 3]),
+            (0..3usize, x()).prop_map(|(k, v)| {
+                let mut a = [0.0; 3];
+                a[k] = v;
+                a
+            }),
+            [x(), x(), x()],
+        ]
+    }
+
+    fn link() -> impl Strategy<Value = Link> {
+        let axis = prop_oneof![
+            (0..3usize, prop::bool::ANY).prop_map(|(k, neg)| {
+                let mut a = [0.0; 3];
+                a[k] = if neg { -1.0 } else { 1.0 };
+                a
+            }),
+            [0.1..1.0f64, -1.0..1.0f64, -1.0..1.0f64],
+        ];
+        let rpy = prop_oneof![Just([0.0; 3]), [-3.0..3.0f64, -1.5..1.5f64, -3.0..3.0f64]];
+        let products = prop_oneof![
+            Just([0.0; 3]),
+            [-0.01..0.01f64, -0.01..0.01f64, -0.01..0.01f64]
+        ];
+        (
+            vector(0.5),
+            rpy,
+            axis,
+            0.5..20.0f64,
+            vector(0.3),
+            [0.3..0.5f64, 0.3..0.5f64, 0.3..0.5f64],
+            products,
+            prop_oneof![Just(0.0), 0.0..0.5f64],
+        )
+            .prop_map(|(origin, rpy, axis, mass, com, diag, p, armature)| Link {
+                origin,
+                rpy,
+                axis,
+                mass,
+                com,
+                inertia: [diag[0], diag[1], diag[2], p[0], p[1], p[2]],
+                armature,
+                ..Link::default()
+            })
+    }
+
+    fn rnea(chain: &SerialChain, q: &[f64], qd: &[f64], qdd: &[f64], gravity: bool) -> Vec<f64> {
+        let mut tau = vec![0.0; chain.dof()];
+        let mut ws = Workspace::new(chain.dof());
+        chain.rnea_into(&mut ws, q, Some(qd), Some(qdd), gravity, &mut tau);
+        tau
+    }
+
+    fn same(a: &[f64], b: &[f64]) -> bool {
+        a.iter()
+            .zip(b)
+            .all(|(x, y)| x.to_bits() == y.to_bits() || (*x == 0.0 && *y == 0.0))
+    }
+
+    fn joints(n: usize) -> impl Strategy<Value = Vec<f64>> {
+        prop::collection::vec(prop_oneof![Just(0.0), -4.0..4.0f64], n)
+    }
+
+    proptest! {
+        /// The shortcuts skip exact zeros only: RNEA gives the full
+        /// products' torques bit for bit, on chains with and without zeros.
+        #[test]
+        fn rnea_with_the_shortcuts_is_the_full_rnea_bit_for_bit(
+            (links, q, qd, qdd) in prop::collection::vec(link(), 1..8).prop_flat_map(|links| {
+                let n = links.len();
+                (Just(links), joints(n), joints(n), joints(n))
+            }),
+            gravity in prop::bool::ANY,
+        ) {
+            let chain = SerialChain::new("random", links, [0.0, 0.0, -9.81], [0.0; 3]).unwrap();
+            let full = general(&chain);
+            prop_assert!(same(&rnea(&chain, &q, &qd, &qdd, gravity), &rnea(&full, &q, &qd, &qdd, gravity)));
+        }
+
+        #[test]
+        fn the_default_arm_with_the_shortcuts_is_the_full_rnea_bit_for_bit(
+            q in joints(3), qd in joints(3), qdd in joints(3),
+        ) {
+            let chain = SerialChain::default_arm();
+            let full = general(&chain);
+            prop_assert!(same(&rnea(&chain, &q, &qd, &qdd, true), &rnea(&full, &q, &qd, &qdd, true)));
+        }
+    }
+
+    #[test]
+    fn the_default_arm_uses_every_shortcut() {
+        let arm = SerialChain::default_arm();
+        for l in &arm.data {
+            assert!(l.shape.turn.is_some() && l.shape.diagonal_inertia);
+            assert_ne!(l.shape.origin, super::super::shape::Along::General);
+            assert_ne!(l.shape.com, super::super::shape::Along::General);
+        }
     }
 }

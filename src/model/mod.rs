@@ -8,6 +8,7 @@ pub mod chain;
 pub mod dynamics;
 pub mod kinematics;
 mod rotation;
+mod shape;
 
 pub use chain::{Link, SerialChain};
 pub use dynamics::Workspace;
