@@ -57,8 +57,10 @@ stubcheck: $(EXT_STAMP)
 	$(PY) -m mypy.stubtest prescribed._core
 	$(PY) -m mypy
 
+# On every core (pytest-xdist): each test is independent of the others' order
+# and writes only into its own temporary folders.
 test-python: $(EXT_STAMP) stubcheck
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n auto
 
 bench: $(EXT_STAMP)
 	cargo bench --bench controller_step -- --warm-up-time 1 --measurement-time 3

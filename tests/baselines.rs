@@ -11,7 +11,7 @@
 // Per-joint loops index several arrays in step, as the equations do.
 #![allow(clippy::needless_range_loop)]
 
-mod common;
+use crate::common;
 use std::sync::Arc;
 
 use common::{add, assert_close, asymmetric_chain, Sampler};

@@ -9,7 +9,7 @@
 
 #![allow(clippy::needless_range_loop)] // per-joint formulas read as indexed
 
-mod common;
+use crate::common;
 
 use std::sync::Arc;
 

@@ -6,7 +6,7 @@
 // Per-joint loops index several arrays in step, as the equations do.
 #![allow(clippy::needless_range_loop)]
 
-mod common;
+use crate::common;
 use common::{add, assert_close, asymmetric_chain, diff, diff_vec, Sampler};
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 use prescribed::model::{SerialChain, Workspace};

@@ -9,7 +9,7 @@
 //! `tools/horizon_estimate_limit.py` (an independent numpy model of the
 //! same loops) reproduced from its JSON.
 
-mod common;
+use crate::common;
 
 use std::collections::VecDeque;
 

@@ -1,6 +1,6 @@
 //! psi(t) (eq. 13) and the error transformation (eq. 15-18) against finite differences.
 
-mod common;
+use crate::common;
 use common::{assert_close, diff, Sampler};
 use prescribed::performance::{ErrorTransform, PerformanceFunction, PsiValue};
 use prescribed::Error;

@@ -5,7 +5,7 @@
 
 #![allow(clippy::needless_range_loop)]
 
-mod common;
+use crate::common;
 use std::f64::consts::FRAC_PI_2;
 
 use common::{assert_close, asymmetric_chain, diff_vec, Sampler};

@@ -4,7 +4,7 @@
 //! (a zero of its derivative by central differences), and the stated return
 //! time (the envelope reaches the tolerance there and stays below it).
 
-mod common;
+use crate::common;
 
 use common::{assert_close, diff, Sampler};
 use prescribed::control::saturation_compensator::{

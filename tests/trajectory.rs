@@ -5,7 +5,7 @@
 // Per-joint loops index several arrays in step, as the equations do.
 #![allow(clippy::needless_range_loop)]
 
-mod common;
+use crate::common;
 use common::{assert_close, asymmetric_chain, diff_vec, Sampler};
 use nalgebra::Vector3;
 use prescribed::model::SerialChain;
