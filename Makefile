@@ -76,7 +76,9 @@ clean:
 # path on every vendored MuJoCo release, whichever mujoco .venv holds.
 wheel: $(STAMP)
 	rm -rf $(WHEEL_DIR)
-	$(VENV)/bin/maturin build --profile $(WHEEL_PROFILE) --interpreter $(abspath $(PY)) --out $(WHEEL_DIR) --quiet
+	# The venv's interpreter found as `ext` finds it (not --interpreter, whose
+	# other PyO3 configuration would compile the crate a second time).
+	VIRTUAL_ENV=$(abspath $(VENV)) PATH=$(abspath $(VENV))/bin:$$PATH $(VENV)/bin/maturin build --profile $(WHEEL_PROFILE) --out $(WHEEL_DIR) --quiet
 	$(PY) .ci/wheel_test.py check-wheel $(WHEEL_DIR)/prescribed-*.whl
 
 # The wheel alone in a fresh venv (its dependencies from PyPI), every command
