@@ -340,10 +340,10 @@ fn sym_congruence(r: &Matrix3<f64>, a: &Matrix3<f64>) -> Matrix3<f64> {
 #[inline]
 fn link_rotations(data: &[super::chain::LinkData], q: &[f64], rot: &mut [Matrix3<f64>]) {
     for ((l, r), &qi) in data.iter().zip(rot.iter_mut()).zip(q) {
-        *r = if l.fixed_is_identity {
-            rotation::axis_angle(&l.axis, qi)
-        } else {
-            l.turn(&l.fixed, qi)
+        *r = match (l.shape.turn, l.fixed_is_identity) {
+            (Some(t), _) => t.rotation(qi),
+            (None, true) => rotation::axis_angle(&l.axis, qi),
+            (None, false) => l.turn(&l.fixed, qi),
         };
     }
 }

@@ -80,6 +80,21 @@ pub fn inertia_mul(inertia: &Matrix3<f64>, diagonal: bool, v: &Vector3<f64>) -> 
 pub struct Turn(pub BasisAxis);
 
 impl Turn {
+    /// `rot(axis, q)`: the entries [`Self::tr_mul`] and [`Self::mul`] read,
+    /// as Rodrigues' formula ([`super::rotation::axis_angle`]) gives them
+    /// (`c + (1 - c)` on the axis, `c` beside it, `∓ s sign` off it); the
+    /// others are zero.
+    #[inline]
+    pub fn rotation(self, q: f64) -> Matrix3<f64> {
+        let (s, c) = q.sin_cos();
+        let (kk, ss) = (c + (1.0 - c), s * self.0.sign);
+        match self.0.index {
+            0 => Matrix3::new(kk, 0.0, 0.0, 0.0, c, -ss, 0.0, ss, c),
+            1 => Matrix3::new(c, 0.0, ss, 0.0, kk, 0.0, -ss, 0.0, c),
+            _ => Matrix3::new(c, -ss, 0.0, ss, c, 0.0, 0.0, 0.0, kk),
+        }
+    }
+
     /// `R^T v`.
     #[inline]
     pub fn tr_mul(self, r: &Matrix3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
@@ -235,6 +250,8 @@ mod tests {
             };
             let r = axis_angle(&axis, q);
             let t = Turn(b);
+            let mine = t.rotation(q);
+            prop_assert!((0..9).all(|e| mine[e].to_bits() == r[e].to_bits() || (mine[e] == 0.0 && r[e] == 0.0)));
             prop_assert!(same(&t.tr_mul(&r, &v), &r.tr_mul(&v)));
             prop_assert!(same(&t.mul(&r, &v), &(r * v)));
             let spin = t.axis_times(x);
