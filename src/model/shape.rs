@@ -95,48 +95,39 @@ impl Turn {
         }
     }
 
+    /// `E v` for the matrix with entries `e(i, j)`, zero in row and column
+    /// `k` but for `E_kk`: [`Self::mul`] with `R`, [`Self::tr_mul`] with `R^T`.
+    #[inline]
+    fn product(self, e: impl Fn(usize, usize) -> f64, v: &Vector3<f64>) -> Vector3<f64> {
+        match self.0.index {
+            0 => Vector3::new(
+                e(0, 0) * v[0],
+                e(1, 1) * v[1] + e(1, 2) * v[2],
+                e(2, 1) * v[1] + e(2, 2) * v[2],
+            ),
+            1 => Vector3::new(
+                e(0, 0) * v[0] + e(0, 2) * v[2],
+                e(1, 1) * v[1],
+                e(2, 0) * v[0] + e(2, 2) * v[2],
+            ),
+            _ => Vector3::new(
+                e(0, 0) * v[0] + e(0, 1) * v[1],
+                e(1, 0) * v[0] + e(1, 1) * v[1],
+                e(2, 2) * v[2],
+            ),
+        }
+    }
+
     /// `R^T v`.
     #[inline]
     pub fn tr_mul(self, r: &Matrix3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
-        match self.0.index {
-            0 => Vector3::new(
-                r[(0, 0)] * v[0],
-                r[(1, 1)] * v[1] + r[(2, 1)] * v[2],
-                r[(1, 2)] * v[1] + r[(2, 2)] * v[2],
-            ),
-            1 => Vector3::new(
-                r[(0, 0)] * v[0] + r[(2, 0)] * v[2],
-                r[(1, 1)] * v[1],
-                r[(0, 2)] * v[0] + r[(2, 2)] * v[2],
-            ),
-            _ => Vector3::new(
-                r[(0, 0)] * v[0] + r[(1, 0)] * v[1],
-                r[(0, 1)] * v[0] + r[(1, 1)] * v[1],
-                r[(2, 2)] * v[2],
-            ),
-        }
+        self.product(|i, j| r[(j, i)], v)
     }
 
     /// `R v`.
     #[inline]
     pub fn mul(self, r: &Matrix3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
-        match self.0.index {
-            0 => Vector3::new(
-                r[(0, 0)] * v[0],
-                r[(1, 1)] * v[1] + r[(1, 2)] * v[2],
-                r[(2, 1)] * v[1] + r[(2, 2)] * v[2],
-            ),
-            1 => Vector3::new(
-                r[(0, 0)] * v[0] + r[(0, 2)] * v[2],
-                r[(1, 1)] * v[1],
-                r[(2, 0)] * v[0] + r[(2, 2)] * v[2],
-            ),
-            _ => Vector3::new(
-                r[(0, 0)] * v[0] + r[(0, 1)] * v[1],
-                r[(1, 0)] * v[0] + r[(1, 1)] * v[1],
-                r[(2, 2)] * v[2],
-            ),
-        }
+        self.product(|i, j| r[(i, j)], v)
     }
 
     /// `axis * x`: the joint's axis scaled.
