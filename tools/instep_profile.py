@@ -3,6 +3,7 @@
 
     python tools/instep_profile.py run --mode bare|closed [--steps N]
     python tools/instep_profile.py profile [--steps N] [--out FILE.json]
+    python tools/instep_profile.py analyse FILE --core SO [--event Ir|Bcm|I1mr|...]
 
 ``run`` reproduces two rows of ``python -m prescribed bench``
 (py/prescribed/bench.py): ``bare native`` (``mujoco.batch.Batch`` of one
@@ -25,6 +26,11 @@ release profile builds with ``debug = 1``); calls out of the extension
 part whose code made them. The stepping alone is counted: each mode is run
 twice, with N and 2N steps, and the difference is taken (start-up, imports
 and installation cancel).
+
+``analyse`` splits one callgrind file of a ``run --mode closed`` the same
+way, in any event the file has: ``--event I1mr`` (or ``D1mr``, ``D1mw``)
+for a run under ``--cache-sim=yes``, ``--event Bcm`` for one under
+``--branch-sim=yes`` (docs/speed.md, "The caches, simulated").
 """
 
 from __future__ import annotations
@@ -95,10 +101,12 @@ def run(mode: str, steps: int) -> str:
 # ---------------------------------------------------------------- callgrind output
 
 
-def _parse(path: Path) -> dict:
+def _parse(path: Path, event: str = "Ir") -> dict:
     """Self cost per (object, function, instruction address) and the calls
     (caller object, function, call address) -> (callee object, function,
-    inclusive cost) of a callgrind file written with --dump-instr=yes."""
+    inclusive cost) of a callgrind file written with --dump-instr=yes, in
+    ``event`` (``Ir``, or with ``--branch-sim=yes`` also ``Bc``, ``Bcm``,
+    ``Bi``, ``Bim``)."""
     names: dict[str, dict[str, str]] = {"ob": {}, "fl": {}, "fn": {}}
 
     def name(kind: str, rest: str) -> str:
@@ -115,10 +123,17 @@ def _parse(path: Path) -> dict:
     last_addr = 0
     pending_call = False
     total = None
+    column = 2  # the event's column: after the positions (instr line)
     with open(path) as f:
         for line in f:
             line = line.rstrip("\n")
             if not line:
+                continue
+            if line.startswith("events:"):
+                names_ = line.split()[1:]
+                if event not in names_:
+                    raise SystemExit(f"{path}: no event {event!r} (it has {names_})")
+                column = 2 + names_.index(event)
                 continue
             c = line[0]
             if c.isdigit() or c in "+-*":
@@ -132,7 +147,7 @@ def _parse(path: Path) -> dict:
                     addr = int(a, 16)
                 last_addr = addr
                 # parts[1] is the line (positions: instr line), then Ir
-                ir = int(parts[2]) if len(parts) > 2 else 0
+                ir = int(parts[column]) if len(parts) > column else 0
                 if pending_call:
                     calls.append(((ob, fn, addr), (cob or ob, cfn), ir))
                     pending_call = False
@@ -141,7 +156,7 @@ def _parse(path: Path) -> dict:
                     selfcost[(ob, fn, addr)] += ir
                 continue
             if line.startswith(("summary:", "totals:")):
-                total = int(line.split()[1])
+                total = int(line.split()[1 + column - 2])
                 continue
             key, _, rest = line.partition("=")
             if key == "ob":
@@ -391,9 +406,11 @@ def main() -> None:
     a.add_argument("file")
     a.add_argument("--core", required=True, help="the extension the run loaded")
     a.add_argument("--lines", type=int, default=0, help="also the N costliest source functions")
+    a.add_argument("--event", default="Ir",
+                   help="the cost to split: Ir (default), or Bc, Bcm, Bi, Bim of a run with --branch-sim=yes")
     args = ap.parse_args()
     if args.cmd == "analyse":
-        data = _parse(Path(args.file))
+        data = _parse(Path(args.file), args.event)
         inc = _inclusive(data)
         print("total", data["total"], "mj_step", _fn_total(inc, r"mujoco", r"mj_step"),
               "control_callback", _fn_total(inc, r"_core", r".*control_callback.*"))

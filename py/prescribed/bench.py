@@ -15,6 +15,13 @@ Rows (µs per simulation step, and the ratio to the bare native loop):
 - ``native closed loop``: the C loop with the Rust controller inside MuJoCo's
   step (``mjcb_control``), one simulation, its state and online metrics in
   userdata (no per-step signal logging, as in a sweep);
+- ``native closed loop, paired chunks``: the same two C loops (bare and
+  controlled) stepped in alternating chunks of ``PAIRED_CHUNK`` steps, each
+  chunk of one timed right after (or before) a chunk of the other; its ratio
+  is the median over the chunk pairs of (controlled / bare), with the
+  quartiles in ``paired`` of the JSON. A slow spell of the shared machine
+  that outlasts a pair (a few ms) slows both of its halves alike, so this
+  ratio scatters less between runs than the ratio of the two best rounds;
 - ``numpy controller loop``: the Python loop with the same PP-ITSMC law written
   in numpy (its RNEA too);
 - ``sweep, no control`` / ``sweep, controlled``: ``nsim`` perturbed plants
@@ -174,6 +181,26 @@ def _interleaved(rows: dict[str, Callable[[], Optional[float]]], repeats: int) -
     return best
 
 
+#: Steps per chunk of the paired in-step row (1 s of simulated time, a few
+#: ms of wall time per chunk).
+PAIRED_CHUNK = 1000
+
+
+def _paired(bare: Callable[[], float], controlled: Callable[[], float], pairs: int) -> list[tuple[float, float]]:
+    """``pairs`` (controlled, bare) wall times, each pair timed back to back,
+    the order alternating from pair to pair."""
+    out = []
+    for k in range(pairs):
+        if k % 2 == 0:
+            c = controlled()
+            b = bare()
+        else:
+            b = bare()
+            c = controlled()
+        out.append((c, b))
+    return out
+
+
 #: Where ``python -m prescribed bench`` writes by default: a folder in the
 #: working directory, not ``results/`` (whose bench files `make bench` writes).
 DEFAULT_BENCH_DIR = "prescribed-bench"
@@ -259,6 +286,48 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
             ins.check()
         return elapsed
 
+    def paired_in_step(rounds: int) -> dict:
+        """Bare and controlled ``mujoco.batch`` stepping in alternating
+        chunks (``PAIRED_CHUNK`` steps; the controller installed around each
+        controlled chunk only, its state carried in userdata from chunk to
+        chunk), ``rounds`` episodes of ``steps`` steps each."""
+        chunk = min(PAIRED_CHUNK, steps)
+        bb = mjbatch.Batch(model, 1, nthread=1)
+        bc = mjbatch.Batch(model, 1, nthread=1)
+
+        def bare_chunk() -> float:
+            t0 = time.perf_counter()
+            bb.step(nstep=chunk)
+            return time.perf_counter() - t0
+
+        def controlled_chunk() -> float:
+            with InStep([loop], pp_ctrl, 2.0, signals=False) as ins:
+                t0 = time.perf_counter()
+                bc.step(nstep=chunk)
+                elapsed = time.perf_counter() - t0
+                ins.check()
+            return elapsed
+
+        times: list[tuple[float, float]] = []
+        for _ in range(rounds):
+            with InStep([loop], pp_ctrl, 2.0, signals=False) as ins:
+                ud0 = ins.initial_userdata([0])
+            for b in (bb, bc):
+                b.reset(stage=0)
+                b.bind("qpos")[:] = q0
+            bc.bind("userdata")[:, : ud0.shape[1]] = ud0
+            times += _paired(bare_chunk, controlled_chunk, max(1, steps // chunk))
+        ratios = np.array([c / b for c, b in times])
+        q1, med, q3 = np.quantile(ratios, [0.25, 0.5, 0.75])
+        return {
+            "chunk_steps": chunk,
+            "pairs": len(times),
+            "ratio_median": float(med),
+            "ratio_quartiles": [float(q1), float(q3)],
+            "controlled_us_per_step_median": float(np.median([c for c, _ in times]) / chunk * 1e6),
+            "bare_us_per_step_median": float(np.median([b for _, b in times]) / chunk * 1e6),
+        }
+
     import tomllib
 
     params = tomllib.loads(cfg.to_toml())["pp_itsmc"]
@@ -284,6 +353,7 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
         single_rows["native closed loop"] = lambda: in_step(b1, steps, [0])
     single = _interleaved(single_rows, repeats)
     rows: dict[str, float] = {k: v / steps for k, v in single.items()}
+    paired = paired_in_step(repeats) if native else None
     rows["numpy controller loop"] = _interleaved({"numpy": numpy_loop}, repeats)["numpy"] / nsteps_np
 
     # The control law alone: one PP-ITSMC step (nominal model included) in
@@ -340,13 +410,20 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
         ref = sweep_base if name.startswith("sweep") else base
         table.append({"path": name, "us_per_step": sec * 1e6, "ratio": sec / ref,
                       "ratio_to": "sweep, no control" if name.startswith("sweep") else "bare native"})
+        if name == "native closed loop" and paired is not None:
+            table.append({"path": "native closed loop, paired chunks",
+                          "us_per_step": paired["controlled_us_per_step_median"],
+                          "ratio": paired["ratio_median"],
+                          "ratio_to": "bare native, paired chunks"})
     result = {
         "command": "python -m prescribed bench",
         "steps": steps,
         "nsim": nsim,
         "sweep_seconds": sweep_seconds,
         "repeats": repeats,
-        "timing": "best of repeats, wall clock; the rows compared with each other run in interleaved rounds",
+        "timing": "best of repeats, wall clock; the rows compared with each other run in interleaved rounds; "
+                  "the paired row: median over chunk pairs of controlled / bare, each pair timed back to back",
+        "paired": paired,
         "plant_build_seconds_for_sweep": build_s,
         "rows": table,
         "control_law": [

@@ -14,6 +14,7 @@ ROWS = [
     "python-driven closed loop",
     "python-driven, bound MjData",
     "native closed loop",
+    "native closed loop, paired chunks",
     "numpy controller loop",
     "sweep, no control (per sim-step)",
     "sweep, controlled (per sim-step)",
@@ -28,7 +29,11 @@ def test_bench_writes_every_row(tmp_path):
     assert [r["path"] for r in res["rows"]] == ROWS
     for r in res["rows"]:
         assert math.isfinite(r["us_per_step"]) and r["us_per_step"] > 0, r
-    assert {r["ratio_to"] for r in res["rows"]} == {"bare native", "sweep, no control"}
+    assert {r["ratio_to"] for r in res["rows"]} == {"bare native", "bare native, paired chunks", "sweep, no control"}
+    paired = res["paired"]
+    assert paired["pairs"] == 1 and paired["chunk_steps"] == 300  # one chunk pair per round of 300 steps
+    q1, q3 = paired["ratio_quartiles"]
+    assert q1 <= paired["ratio_median"] <= q3
     assert len(res["control_law"]) == 2
     table = format_table(res)
     for name in ROWS:
