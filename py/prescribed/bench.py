@@ -28,6 +28,11 @@ Rows (µs per simulation step, and the ratio to the bare native loop):
   (masses x U(0.8, 1.2)) on every core with ``mujoco.batch``, without and
   with the in-step controller (one controller state per simulation).
 
+Every in-step row checks, after each timed run, that each simulation was
+controlled at every step (status ``ok`` and one control call per step,
+:func:`check_controlled_throughout`): a loop that left its envelope stops
+controlling, and its time would flatter the controller.
+
 The rows compared with each other run in interleaved rounds (each round runs
 each row once; a row's figure is its best round), so a slow spell of the
 shared machine does not favour one row. The reference and the disturbance's
@@ -49,11 +54,11 @@ import numpy as np
 
 from . import io
 from ._core import Arm, ClosedLoop, ExperimentConfig
-from .instep import InStep, native_available, userdata_size
+from .instep import STATUS_NAMES, InStep, layout, native_available, userdata_size
 from .mjcf import PlantParams
 from .plant import MujocoPlant, build_plant_model
 
-__all__ = ["run_bench", "numpy_pp_itsmc_step"]
+__all__ = ["run_bench", "numpy_pp_itsmc_step", "check_controlled_throughout"]
 
 
 class _NumpyPpItsmc:
@@ -201,6 +206,21 @@ def _paired(bare: Callable[[], float], controlled: Callable[[], float], pairs: i
     return out
 
 
+def check_controlled_throughout(userdata: np.ndarray, header: dict, nstep: int) -> None:
+    """Raise unless every simulation (a row of in-step ``userdata``, slots
+    ``header`` as :func:`prescribed.instep.layout` gives them) was controlled
+    at each of its ``nstep`` steps: a loop that left its envelope or failed
+    stops controlling, and its time would not be a controlled step's."""
+    status, calls = userdata[:, header["status"]], userdata[:, header["calls"]]
+    bad = np.flatnonzero((status != 0) | (calls != nstep))
+    if bad.size:
+        k = int(bad[0])
+        raise RuntimeError(
+            f"bench: in-step simulation {k} ended {STATUS_NAMES.get(int(status[k]), str(status[k]))!r} "
+            f"after {int(calls[k])} of {nstep} controlled steps ({bad.size} of {len(status)} such); "
+            "its time is not a controlled loop's")
+
+
 #: Where ``python -m prescribed bench`` writes by default: a folder in the
 #: working directory, not ``results/`` (whose bench files `make bench` writes).
 DEFAULT_BENCH_DIR = "prescribed-bench"
@@ -271,6 +291,11 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
             st()
             mj(model, d)
 
+    header = layout(n)["header"]
+
+    def ran_whole(batch: mjbatch.Batch, nstep: int) -> None:
+        check_controlled_throughout(np.asarray(batch.bind("userdata")), header, nstep)
+
     def in_step(batch: mjbatch.Batch, nstep: int, slots: list[int]) -> float:
         """Steps ``batch`` with the controller inside MuJoCo's step (no signal
         logging, as in a sweep; state and online metrics in userdata); the
@@ -284,6 +309,7 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
             batch.step(nstep=nstep)
             elapsed = time.perf_counter() - t0
             ins.check()
+        ran_whole(batch, nstep)
         return elapsed
 
     def paired_in_step(rounds: int) -> dict:
@@ -316,7 +342,9 @@ def run_bench(steps: int = 20000, nsim: int = 1024, sweep_seconds: float = 2.0, 
                 b.reset(stage=0)
                 b.bind("qpos")[:] = q0
             bc.bind("userdata")[:, : ud0.shape[1]] = ud0
-            times += _paired(bare_chunk, controlled_chunk, max(1, steps // chunk))
+            pairs = max(1, steps // chunk)
+            times += _paired(bare_chunk, controlled_chunk, pairs)
+            ran_whole(bc, pairs * chunk)
         ratios = np.array([c / b for c, b in times])
         q1, med, q3 = np.quantile(ratios, [0.25, 0.5, 0.75])
         return {

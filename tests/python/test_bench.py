@@ -6,6 +6,9 @@ from __future__ import annotations
 import json
 import math
 
+import numpy as np
+import pytest
+
 from prescribed.bench import format_table, run_bench
 
 ROWS = [
@@ -52,3 +55,21 @@ def test_bench_command_writes_into_the_folder_named_default_outside_results(tmp_
     assert json.loads((tmp_path / "mine" / "b" / "bench.json").read_text())["rows"]
     assert main(small + ["--out", "results/bench.json"]) == 2  # a file name is refused, not made a folder
     assert not (tmp_path / "results").exists()
+
+
+def test_a_run_that_stopped_controlling_is_refused_not_timed():
+    from prescribed.bench import check_controlled_throughout
+    from prescribed.instep import layout
+
+    header = layout(3)["header"]
+    ud = np.zeros((3, layout(3)["total"]))
+    ud[:, header["calls"]] = 100.0
+    check_controlled_throughout(ud, header, 100)  # all ran 100 controlled steps
+    ud[1, header["status"]] = 1.0  # left its envelope
+    ud[1, header["calls"]] = 42.0
+    with pytest.raises(RuntimeError, match=r"simulation 1 ended 'envelope_exit' after 42 of 100 .*1 of 3"):
+        check_controlled_throughout(ud, header, 100)
+    ud[1] = ud[0]
+    ud[2, header["calls"]] = 99.0  # one step short
+    with pytest.raises(RuntimeError, match=r"simulation 2 ended 'ok' after 99 of 100"):
+        check_controlled_throughout(ud, header, 100)
