@@ -49,6 +49,7 @@ test-rust: $(STAMP)
 	cargo fmt --all -- --check
 	cargo clippy --all-targets -- -D warnings
 	cargo clippy --all-targets --features python -- -D warnings
+	cargo clippy --all-targets --features python,instep-floor -- -D warnings
 	cargo test --quiet
 
 # The hand-written stub py/prescribed/_core.pyi against the built extension,

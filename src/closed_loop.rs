@@ -538,6 +538,26 @@ impl ClosedLoop {
         s
     }
 
+    /// Its reference, plant effects, controller and reference buffers
+    /// (q_r, q'_r, q''_r), for `mujoco::floor` (timing only).
+    #[cfg(feature = "instep-floor")]
+    #[allow(clippy::type_complexity)]
+    pub(crate) fn floor_parts(
+        &mut self,
+    ) -> (
+        &dyn JointTrajectory,
+        &PlantEffects,
+        &mut AnyController,
+        [&mut [f64]; 3],
+    ) {
+        (
+            &*self.reference,
+            &self.effects,
+            &mut self.controller,
+            [&mut self.q_ref, &mut self.qd_ref, &mut self.qdd_ref],
+        )
+    }
+
     /// One simulation step at time `t` from the true (q, q'): the torque
     /// into `tau`, the plant effects' applied force `-(f_r + tau_d)` (of the
     /// true state) into `applied`. The controller runs at steps that are

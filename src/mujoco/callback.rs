@@ -166,6 +166,15 @@ fn bits(x: &[f64]) -> &[u64] {
 }
 
 impl HeldLoop {
+    /// The thread's loop of `slot`, cloned from its configuration on first use.
+    fn of<'a>(held: &'a mut Option<HeldLoop>, slot: &Slot) -> &'a mut HeldLoop {
+        held.get_or_insert_with(|| HeldLoop {
+            closed_loop: slot.closed_loop.clone(),
+            held: Vec::new(),
+            state_len: slot.closed_loop.state_len(),
+        })
+    }
+
     /// Makes the loop hold `state`; skips the (validating) restore when it
     /// already does, which is every step of a simulation stepped in a row.
     fn restore(&mut self, state: &[f64]) -> crate::error::Result<()> {
@@ -181,6 +190,8 @@ impl HeldLoop {
 
 struct Cache {
     generation: u64,
+    #[cfg(feature = "instep-floor")]
+    floor: Option<super::floor::Floor>,
     registry: Option<Arc<Registry>>,
     loops: Vec<Option<HeldLoop>>,
     tau: Vec<f64>,
@@ -195,6 +206,8 @@ struct Cache {
 thread_local! {
     static CACHE: RefCell<Cache> = const { RefCell::new(Cache {
         generation: 0,
+        #[cfg(feature = "instep-floor")]
+        floor: None,
         registry: None,
         loops: Vec::new(),
         tau: Vec::new(),
@@ -299,6 +312,10 @@ fn refill(cache: &mut Cache, gen: u64) {
         .map_or_else(Vec::new, |r| vec![None; r.slots.len()]);
     cache.registry = reg;
     cache.generation = gen;
+    #[cfg(feature = "instep-floor")]
+    {
+        cache.floor = super::floor::Floor::from_env();
+    }
     cache.tau = vec![0.0; n];
     cache.applied = vec![0.0; n];
     cache.q = vec![0.0; n];
@@ -319,6 +336,8 @@ fn refill(cache: &mut Cache, gen: u64) {
 unsafe fn step_one(cache: &mut Cache, io: &StepIo) -> Call {
     // Borrow, never clone, the registry here: an Arc clone per call would
     // bounce its reference count between the batch's threads.
+    #[cfg(feature = "instep-floor")]
+    let floor = cache.floor;
     let Cache {
         registry,
         loops,
@@ -370,11 +389,22 @@ unsafe fn step_one(cache: &mut Cache, io: &StepIo) -> Call {
         applied_out.fill(0.0);
         return Call::Done;
     }
-    let held = loops[k].get_or_insert_with(|| HeldLoop {
-        closed_loop: reg.slots[k].closed_loop.clone(),
-        held: Vec::new(),
-        state_len: reg.slots[k].closed_loop.state_len(),
-    });
+    #[cfg(feature = "instep-floor")]
+    if let Some(mode) = floor.filter(|&f| f != super::floor::Floor::State) {
+        let lp = &mut HeldLoop::of(&mut loops[k], &reg.slots[k]).closed_loop;
+        q.copy_from_slice(std::slice::from_raw_parts(io.qpos, n));
+        qd.copy_from_slice(std::slice::from_raw_parts(io.qvel, n));
+        if mode.step(lp, t, q, qd, tau, applied) {
+            ctrl.copy_from_slice(tau);
+            applied_out.copy_from_slice(applied);
+        } else {
+            ud[slot::STATUS] = status::ERROR;
+        }
+        ud[slot::CALLS] = calls + 1.0;
+        ud[slot::T_LAST] = t;
+        return Call::Done;
+    }
+    let held = HeldLoop::of(&mut loops[k], &reg.slots[k]);
     let s_len = held.state_len;
     if s_len > lay.state_len {
         ud[slot::STATUS] = status::ERROR;
@@ -412,6 +442,12 @@ unsafe fn step_one(cache: &mut Cache, io: &StepIo) -> Call {
                 c.signals_into(&mut ud[lay.signals..lay.signals + g]);
             }
             ud[lay.tau..lay.tau + n].copy_from_slice(tau);
+            #[cfg(feature = "instep-floor")]
+            if !repeat && floor == Some(super::floor::Floor::State) {
+                ud[slot::CALLS] = calls + 1.0;
+                ud[slot::T_LAST] = t;
+                return Call::Done;
+            }
             if !repeat {
                 let slot_cfg = &reg.slots[k];
                 let (q_ref, _, _) = loop_.reference();

@@ -31,6 +31,8 @@ macro_rules! indices {
 }
 
 pub mod callback;
+#[cfg(feature = "instep-floor")]
+pub mod floor;
 pub mod layout;
 pub mod online;
 pub mod userdata;
