@@ -2,6 +2,7 @@
 loop's cost over bare ``mj_step`` each layer is, timed, not counted.
 
     python tools/instep_floor.py [--steps 20000] [--rounds 15] [--out FILE.json]
+    python tools/instep_floor.py --combine RUN.json [RUN.json ...] --out FILE.json
 
 Builds this checkout's extension with the ``instep-floor`` feature
 (``src/mujoco/floor.rs``; ``maturin build --profile release``, the release
@@ -27,7 +28,9 @@ of its time over the same round's bare time (and the ratio of the minima).
 ``law``, ``loop``, ``state`` and ``full`` must end in the same qpos and qvel bit for
 bit (the same torques), and every mode must run its callback at every step;
 the run stops otherwise. Writes the JSON to ``--out`` (atomically) and
-prints the table. Nothing here is run by the test suite (speed is never
+prints the table. ``--combine`` reads several such runs and writes, per
+mode, each run's paired median ratio, their median, and what each mode
+adds over the one before by those medians. Nothing here is run by the test suite (speed is never
 asserted in tests); the summary is tested in
 ``tests/python/test_instep_floor.py``.
 """
@@ -80,6 +83,43 @@ def summarise(times: dict[str, list[float]], steps: int) -> dict:
         out[mode] = row
         prev = mode
     return out
+
+
+def combine(runs: list[dict], names: list[str]) -> dict:
+    """Per mode: every run's paired median ratio, their median, the median
+    of the runs' median µs per step, and what it adds over the mode before
+    it by those medians."""
+    modes = [m for m in MODES if all(m in r["modes"] for r in runs)]
+    out: dict = {}
+    prev = None
+    for mode in modes:
+        each = [r["modes"][mode]["ratio_median"] for r in runs]
+        us = [r["modes"][mode]["us_per_step_median"] for r in runs]
+        row: dict = {"ratio_median_per_run": each, "ratio_median_of_runs": statistics.median(each),
+                     "us_per_step_median_of_runs": statistics.median(us)}
+        if prev is not None:
+            row["adds_over_" + prev] = row["ratio_median_of_runs"] - out[prev]["ratio_median_of_runs"]
+            row["adds_us_over_" + prev] = (row["us_per_step_median_of_runs"]
+                                           - out[prev]["us_per_step_median_of_runs"])
+        out[mode] = row
+        prev = mode
+    return {
+        "what": "the in-step ratio's floor over several runs of tools/instep_floor.py: each run's paired median "
+                "ratio to bare mj_step per mode, and their median",
+        "runs": names,
+        "mujoco": sorted({r["mujoco"] for r in runs}),
+        "steps": sorted({r["steps"] for r in runs}),
+        "rounds": sorted({r["rounds"] for r in runs}),
+        "modes": out,
+    }
+
+
+def _write(result: dict, out: Path) -> None:
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.NamedTemporaryFile("w", dir=out.parent, delete=False, suffix=".tmp") as f:
+        json.dump(result, f, indent=1)
+        f.write("\n")
+    os.replace(f.name, out)
 
 
 def build() -> Path:
@@ -180,8 +220,19 @@ def main() -> int:
     ap.add_argument("--steps", type=int, default=20000)
     ap.add_argument("--rounds", type=int, default=15)
     ap.add_argument("--out", help="the JSON file (default: target/instep-floor/floor.json)")
+    ap.add_argument("--combine", nargs="+", metavar="RUN.json", help="summarise runs already written")
     ap.add_argument("--measure", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args()
+    if args.combine:
+        if not args.out:
+            ap.error("--combine needs --out")
+        result = combine([json.loads(Path(p).read_text()) for p in args.combine],
+                         [Path(p).name for p in args.combine])
+        _write(result, Path(args.out))
+        for mode, row in result["modes"].items():
+            runs = ", ".join(f"{x:.3f}" for x in row["ratio_median_per_run"])
+            print(f"{mode:6s} {row['ratio_median_of_runs']:.3f}  ({runs})")
+        return 0
     if args.steps < 1 or args.rounds < 1:
         ap.error("--steps and --rounds must be >= 1")
     if args.measure:
@@ -195,11 +246,7 @@ def main() -> int:
     result = json.loads(got.stdout)
     result["command"] = "python tools/instep_floor.py " + " ".join(sys.argv[1:])
     out = Path(args.out) if args.out else WORK / "floor.json"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    with tempfile.NamedTemporaryFile("w", dir=out.parent, delete=False, suffix=".tmp") as f:
-        json.dump(result, f, indent=1)
-        f.write("\n")
-    os.replace(f.name, out)
+    _write(result, out)
     for mode, row in result["modes"].items():
         print(f"{mode:6s} {row['us_per_step_min']:7.3f} us (min)  ratio {row['ratio_median']:.3f} "
               f"[{row['ratio_quartiles'][0]:.3f}, {row['ratio_quartiles'][1]:.3f}]  "

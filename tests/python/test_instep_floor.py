@@ -48,3 +48,18 @@ def test_the_modes_are_the_ones_the_extension_reads():
     for mode in floor.MODES:
         if mode not in ("bare", "full"):
             assert f'"{mode}" => Some(Floor::' in src, mode
+
+
+def test_combine_takes_the_median_of_the_runs_paired_medians():
+    runs = [{"mujoco": "4.2.0", "steps": 20000, "rounds": 15,
+             "modes": {"bare": {"ratio_median": 1.0, "us_per_step_median": 2.0},
+                       "law": {"ratio_median": r, "us_per_step_median": 2.0 * r},
+                       "full": {"ratio_median": f, "us_per_step_median": 2.0 * f}}}
+            for r, f in ((1.27, 1.38), (1.26, 1.40), (1.29, 1.37))]
+    c = floor.combine(runs, ["a.json", "b.json", "c.json"])
+    assert list(c["modes"]) == ["bare", "law", "full"]
+    assert c["modes"]["law"]["ratio_median_per_run"] == [1.27, 1.26, 1.29]
+    assert c["modes"]["law"]["ratio_median_of_runs"] == 1.27
+    assert c["modes"]["full"]["adds_over_law"] == pytest.approx(1.38 - 1.27)
+    assert c["modes"]["law"]["adds_us_over_bare"] == pytest.approx(2.0 * 0.27)
+    assert c["runs"] == ["a.json", "b.json", "c.json"] and c["mujoco"] == ["4.2.0"]
