@@ -7,8 +7,11 @@
 
 use crate::common;
 use common::{assert_close, asymmetric_chain, diff_vec, Sampler};
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use prescribed::model::SerialChain;
+use prescribed::trajectory::ik::{
+    smallest_singular_value, smallest_singular_value_bound, MIN_SINGULAR_VALUE_PER_REACH,
+};
 use prescribed::trajectory::{
     ElbowArm, IkTrajectory, JointTrajectory, PaperPath, SinusoidalTrajectory,
 };
@@ -254,6 +257,114 @@ fn unreachable_and_singular_points_are_errors_never_nan() {
             }
         }
     }
+}
+
+#[test]
+fn the_singular_value_bound_is_below_the_smallest_singular_value() {
+    // sigma3 >= 2 |det J| / ||J||_F^2 (ik.rs), against nalgebra's SVD, on
+    // random matrices, nearly singular ones (a column close to the sum of
+    // the other two) and the elbow arm's Jacobians.
+    let mut s = Sampler::new(21);
+    let a = arm();
+    for k in 0..3000 {
+        let mut j = Matrix3::from_iterator(s.vec(9, -2.0, 2.0));
+        if k % 3 == 1 {
+            let eps = 10f64.powf(-s.uniform(0.0, 12.0));
+            let c = j.column(0) + j.column(1) + eps * Vector3::from_iterator(s.vec(3, -1.0, 1.0));
+            j.set_column(2, &c);
+        } else if k % 3 == 2 {
+            let q = [
+                s.uniform(-3.0, 3.0),
+                s.uniform(-3.0, 3.0),
+                s.uniform(-3.0, 3.0),
+            ];
+            j = a.jacobian_and_bias(&q, &[0.0; 3]).0;
+        }
+        let svd = j.svd(false, false).singular_values;
+        let exact = svd.min();
+        let bound = smallest_singular_value_bound(&j);
+        assert!(
+            bound <= exact * (1.0 + 1e-12) + 1e-15,
+            "k = {k}: bound {bound} > {exact}"
+        );
+        let mine = smallest_singular_value(&j);
+        // From the eigenvalues of J J^T: exact to rounding relative to sigma1.
+        assert!(
+            (mine - exact).abs() <= 1e-7 * svd.max(),
+            "k = {k}: {mine} vs {exact}"
+        );
+    }
+    assert_eq!(smallest_singular_value_bound(&Matrix3::zeros()), 0.0);
+    assert!(smallest_singular_value(&Matrix3::from_element(f64::NAN)).is_nan());
+}
+
+#[test]
+fn a_point_a_hair_short_of_full_stretch_is_singular_not_a_huge_velocity() {
+    let chain = SerialChain::default_arm();
+    let a = arm();
+    let reach = a.l2 + a.l3;
+    // 0.1 mm short of stretch: J^-1 exists (the determinant is far from 0)
+    // but its smallest singular value is below 1 % of the reach.
+    let near = static_path(reach - 1e-4, 0.0, a.d1);
+    match IkTrajectory::new(&chain, near) {
+        Err(Error::Singular { t, what, det }) => {
+            assert_eq!(t, 0.0);
+            assert!(what.contains("smallest singular value"), "{what}");
+            assert!(det.abs() > 1e-3, "det {det}");
+        }
+        other => panic!("expected Singular, got {other:?}"),
+    }
+    // 1 cm short: conditioned well enough, and evaluated.
+    let traj = IkTrajectory::new(&chain, static_path(reach - 1e-2, 0.0, a.d1)).unwrap();
+    let r = traj.eval(0.0).unwrap();
+    let (j, _) = a.jacobian_and_bias(&[r.q[0], r.q[1], r.q[2]], &[0.0; 3]);
+    assert!(smallest_singular_value(&j) >= MIN_SINGULAR_VALUE_PER_REACH * reach);
+    // Just either side of the floor, on the stretched line: the refusal
+    // happens where the smallest singular value crosses it.
+    let mut last_ok = None;
+    for k in 0..400 {
+        let d = reach * 10f64.powf(-1.0 - 3.0 * k as f64 / 400.0);
+        let p = static_path(reach - d, 0.0, a.d1);
+        match IkTrajectory::new(&chain, p) {
+            Ok(traj) => {
+                let r = traj.eval(0.0).unwrap();
+                let (j, _) = a.jacobian_and_bias(&[r.q[0], r.q[1], r.q[2]], &[0.0; 3]);
+                let sv = smallest_singular_value(&j);
+                assert!(sv >= MIN_SINGULAR_VALUE_PER_REACH * reach, "d = {d}: {sv}");
+                assert!(
+                    last_ok.is_none_or(|k0| k0 + 1 == k),
+                    "refused, then accepted closer in"
+                );
+                last_ok = Some(k);
+            }
+            Err(Error::Singular { .. }) => {}
+            Err(e) => panic!("d = {d}: {e}"),
+        }
+    }
+    assert!(
+        matches!(last_ok, Some(k) if k > 0 && k < 399),
+        "{last_ok:?}"
+    );
+}
+
+#[test]
+fn the_paper_path_stays_far_from_the_singular_floor() {
+    // What keeps every committed result: over its 20 s at 1 ms the paper's
+    // path keeps the smallest singular value above 0.3 m/rad, 25 times the
+    // floor of 0.012.
+    let a = arm();
+    let traj = IkTrajectory::new(&SerialChain::default_arm(), PaperPath::default()).unwrap();
+    let mut lowest = f64::INFINITY;
+    for k in 0..=20_000 {
+        let r = traj.eval(k as f64 * 1e-3).unwrap();
+        let (j, _) = a.jacobian_and_bias(&[r.q[0], r.q[1], r.q[2]], &[0.0; 3]);
+        lowest = lowest.min(smallest_singular_value(&j));
+    }
+    assert!(lowest > 0.3, "{lowest}");
+    assert!(
+        lowest > 25.0 * MIN_SINGULAR_VALUE_PER_REACH * (a.l2 + a.l3),
+        "{lowest}"
+    );
 }
 
 #[test]

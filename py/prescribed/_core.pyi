@@ -453,7 +453,10 @@ class IkTrajectory:
         az: float = ...,
         wz: float = ...,
     ) -> IkTrajectory:
-        """The paper's path through the elbow arm's IK; keywords override eq. 27."""
+        """The paper's path through the elbow arm's IK; keywords override eq. 27.
+        Raises TrajectoryError if its start is out of reach or singular (the
+        smallest singular value of J below 1 % of the reach l2 + l3); later
+        points raise it when evaluated."""
     def tabulated(self, dt: float, steps: int) -> IkTrajectory:
         """The same trajectory tabulated on the grid t_0 = 0, t_{k+1} = t_k + dt
         (MuJoCo's accumulated d.time), steps + 1 times; bit-identical values."""
@@ -515,7 +518,8 @@ class Reference:
         az: float = ...,
         wz: float = ...,
     ) -> Reference:
-        """The path of eq. 27 through the elbow arm's analytic IK."""
+        """The path of eq. 27 through the elbow arm's analytic IK (TrajectoryError
+        where it is out of reach or singular, as for IkTrajectory)."""
     @staticmethod
     def samples(dt: float, q: npt.ArrayLike, qd: npt.ArrayLike, qdd: npt.ArrayLike) -> Reference:
         """The user's (N + 1, n) samples at t_k = k dt; quintic Hermite in between."""

@@ -7,9 +7,13 @@
 //! and `h = l2 sin q2 + l3 sin(q2 + q3)`, the end effector is at
 //! `(r cos q1, r sin q1, d1 + h)`. The elbow-up branch is `q3 < 0`.
 //! Velocities and accelerations follow the Jacobian:
-//! `q_d' = J^-1 x_d'`, `q_d'' = J^-1 (x_d'' - J' q_d')`.
+//! `q_d' = J^-1 x_d'`, `q_d'' = J^-1 (x_d'' - J' q_d')`. A point where the
+//! smallest singular value of J is below [`MIN_SINGULAR_VALUE_PER_REACH`]
+//! of the arm's reach `l2 + l3` is an [`Error::Singular`]: near the
+//! stretched arm or the base axis `J^-1` exists but `q_d'` grows without
+//! bound, so a finite determinant is not enough.
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 
 use super::path::PaperPath;
 use super::JointTrajectory;
@@ -25,6 +29,36 @@ pub struct ElbowArm {
     pub l2: f64,
     /// Forearm length (to the end effector), m.
     pub l3: f64,
+}
+
+/// Smallest singular value of the position Jacobian allowed on the path, as
+/// a fraction of the arm's reach `l2 + l3` (m/rad per m): 0.012 m/rad on the
+/// paper's arm, whose 20 s path keeps it above 0.3 m/rad.
+pub const MIN_SINGULAR_VALUE_PER_REACH: f64 = 1e-2;
+
+/// A lower bound on the smallest singular value of a 3x3 matrix:
+/// `sigma3 >= 2 |det J| / ||J||_F^2`, since `sigma1 sigma2 sigma3 = |det J|`
+/// and `sigma1 sigma2 <= (sigma1^2 + sigma2^2) / 2 <= ||J||_F^2 / 2`
+/// (0 for the zero matrix, NaN for a non-finite one).
+pub fn smallest_singular_value_bound(j: &Matrix3<f64>) -> f64 {
+    let f2 = j.norm_squared();
+    if f2 == 0.0 {
+        return 0.0;
+    }
+    2.0 * j.determinant().abs() / f2
+}
+
+/// The smallest singular value of a 3x3 matrix (from the eigenvalues of
+/// `J J^T`; NaN for a non-finite matrix).
+pub fn smallest_singular_value(j: &Matrix3<f64>) -> f64 {
+    if !j.iter().all(|x| x.is_finite()) {
+        return f64::NAN;
+    }
+    SymmetricEigen::new(j * j.transpose())
+        .eigenvalues
+        .min()
+        .max(0.0)
+        .sqrt()
 }
 
 fn close(a: f64, b: f64) -> bool {
@@ -165,7 +199,9 @@ pub struct IkTrajectory {
 
 impl IkTrajectory {
     /// The path of eq. 27 (or another [`PaperPath`]) on the elbow arm `chain`.
-    /// A path whose start (t = 0) is out of reach or singular is refused
+    /// A path whose start (t = 0) is out of reach or singular (the smallest
+    /// singular value of J below [`MIN_SINGULAR_VALUE_PER_REACH`] of the
+    /// reach) is refused
     /// here; later points are checked at each evaluation (the path of eq. 27
     /// drifts along x, so no finite check covers every t).
     pub fn new(chain: &SerialChain, path: PaperPath) -> Result<Self> {
@@ -200,13 +236,23 @@ impl JointTrajectory for IkTrajectory {
         let qq = self.arm.inverse(t, &c.p)?;
         let (j0, _) = self.arm.jacobian_and_bias(&qq, &[0.0; 3]);
         let det = j0.determinant();
-        let scale = self.arm.l2 * self.arm.l3 * (self.arm.l2 + self.arm.l3);
-        if det.abs() < 1e-9 * scale {
-            return Err(Error::Singular {
-                t,
-                what: "end-effector Jacobian on the path".into(),
-                det,
-            });
+        // The cheap bound clears every point not near a singularity; only
+        // the others pay for the eigenvalues.
+        let floor = MIN_SINGULAR_VALUE_PER_REACH * (self.arm.l2 + self.arm.l3);
+        let bound = smallest_singular_value_bound(&j0);
+        if bound.is_nan() || bound < floor {
+            let smallest = smallest_singular_value(&j0);
+            if smallest.is_nan() || smallest < floor {
+                return Err(Error::Singular {
+                    t,
+                    what: format!(
+                        "end-effector Jacobian on the path (smallest singular value \
+                         {smallest:.3e} m/rad < {floor:.3e}, {MIN_SINGULAR_VALUE_PER_REACH} \
+                         of the arm's reach)"
+                    ),
+                    det,
+                });
+            }
         }
         let jinv = j0.try_inverse().ok_or_else(|| Error::Singular {
             t,
