@@ -354,11 +354,14 @@ fn the_paper_path_stays_far_from_the_singular_floor() {
     // floor of 0.012.
     let a = arm();
     let traj = IkTrajectory::new(&SerialChain::default_arm(), PaperPath::default()).unwrap();
+    let floor = MIN_SINGULAR_VALUE_PER_REACH * (a.l2 + a.l3);
     let mut lowest = f64::INFINITY;
     for k in 0..=20_000 {
         let r = traj.eval(k as f64 * 1e-3).unwrap();
         let (j, _) = a.jacobian_and_bias(&[r.q[0], r.q[1], r.q[2]], &[0.0; 3]);
         lowest = lowest.min(smallest_singular_value(&j));
+        // The cheap bound alone clears every point: no eigenvalues computed.
+        assert!(smallest_singular_value_bound(&j) >= floor, "t = {} ms", k);
     }
     assert!(lowest > 0.3, "{lowest}");
     assert!(
