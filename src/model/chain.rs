@@ -15,7 +15,6 @@ use std::path::Path;
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use serde::{Deserialize, Serialize};
 
-use super::rnea_link;
 use super::rotation;
 use super::shape::{self, Along, LinkShape, Turn};
 use crate::error::{rule, Error, Result};
@@ -112,18 +111,6 @@ pub(crate) struct LinkData {
     pub frictionloss: f64,
     /// Which of the constants above have exact zeros the recursions skip.
     pub shape: shape::LinkShape,
-    /// The RNEA's steps compiled for `shape`.
-    pub kernel: rnea_link::Kernel,
-}
-
-impl LinkData {
-    /// Gives the link another shape and the steps compiled for it (the
-    /// tests' way to turn the shortcuts off).
-    #[cfg(test)]
-    pub fn set_shape(&mut self, shape: shape::LinkShape) {
-        self.shape = shape;
-        self.kernel = rnea_link::Kernel::of(shape);
-    }
 }
 
 /// A validated serial chain of revolute joints.
@@ -375,6 +362,5 @@ fn validate_link(i: usize, link: &Link) -> Result<LinkData> {
         damping: link.damping,
         frictionloss: link.frictionloss,
         shape,
-        kernel: rnea_link::Kernel::of(shape),
     })
 }

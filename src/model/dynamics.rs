@@ -9,15 +9,15 @@
 use nalgebra::{DMatrix, Matrix3, Vector3};
 
 use super::chain::SerialChain;
-use super::rnea_link::{Motion, Wrench};
 use super::rotation;
+use super::shape;
 
 /// Scratch space for the recursions, sized for one chain.
 #[derive(Debug, Clone)]
 pub struct Workspace {
     rot: Vec<Matrix3<f64>>,
-    /// RNEA: the force and moment about each joint its own link's motion needs.
-    wrench: Vec<Wrench>,
+    force: Vec<Vector3<f64>>,
+    moment: Vec<Vector3<f64>>,
     /// CRBA: joint origins, axes and axis moments `z x o` in the world.
     origin: Vec<Vector3<f64>>,
     axis: Vec<Vector3<f64>>,
@@ -34,7 +34,8 @@ impl Workspace {
     pub fn new(n: usize) -> Self {
         Workspace {
             rot: vec![Matrix3::identity(); n],
-            wrench: vec![(Vector3::zeros(), Vector3::zeros()); n],
+            force: vec![Vector3::zeros(); n],
+            moment: vec![Vector3::zeros(); n],
             origin: vec![Vector3::zeros(); n],
             axis: vec![Vector3::zeros(); n],
             axis_moment: vec![Vector3::zeros(); n],
@@ -91,27 +92,61 @@ impl SerialChain {
         ws.ensure(n);
         let data = &self.data[..n];
         let rot = &mut ws.rot[..n];
-        let wrench = &mut ws.wrench[..n];
-        let mut motion = Motion {
-            omega: Vector3::zeros(),
-            alpha: Vector3::zeros(),
-            accel: if with_gravity {
-                -self.gravity()
-            } else {
-                Vector3::zeros()
-            },
+        let force = &mut ws.force[..n];
+        let moment = &mut ws.moment[..n];
+        let mut omega_prev = Vector3::zeros();
+        let mut alpha_prev = Vector3::zeros();
+        let mut accel_prev = if with_gravity {
+            -self.gravity()
+        } else {
+            Vector3::zeros()
         };
         // The rotations first: they depend on q alone, so their sines and
         // cosines need not wait for the recursion.
         link_rotations(data, q, rot);
         // Forward: velocities and accelerations of each link in its frame, and
-        // the force and moment about its joint that its own motion needs
-        // (each link by the step compiled for its shape, `rnea_link`).
+        // the force and moment about its joint that its own motion needs.
         for i in 0..n {
             let l = &data[i];
+            let r = &rot[i];
+            let sh = l.shape;
             let qdi = qd.map_or(0.0, |v| v[i]);
             let qddi = qdd.map_or(0.0, |v| v[i]);
-            (l.kernel.forward)(l, &rot[i], qdi, qddi, &mut motion, &mut wrench[i]);
+            // Parent quantities in this link's frame: R^T v without forming R^T.
+            let tr_mul = |v: &Vector3<f64>| match sh.turn {
+                Some(t) => t.tr_mul(r, v),
+                None => r.tr_mul(v),
+            };
+            let wp = tr_mul(&omega_prev);
+            let (spin, spin_accel, spin_cross) = match sh.turn {
+                Some(t) => {
+                    let spin = t.axis_times(qdi);
+                    (spin, t.axis_times(qddi), t.cross_axis(&wp, &spin))
+                }
+                None => {
+                    let spin = l.axis * qdi;
+                    (spin, l.axis * qddi, wp.cross(&spin))
+                }
+            };
+            let omega = wp + spin;
+            let alpha = tr_mul(&alpha_prev) + spin_accel + spin_cross;
+            let accel = tr_mul(
+                &(accel_prev
+                    + shape::cross_along(&alpha_prev, &l.origin, sh.origin)
+                    + omega_prev.cross(&shape::cross_along(&omega_prev, &l.origin, sh.origin))),
+            );
+            let acom = accel
+                + shape::cross_along(&alpha, &l.com, sh.com)
+                + omega.cross(&shape::cross_along(&omega, &l.com, sh.com));
+            let f = acom * l.mass;
+            force[i] = f;
+            let inertia = |v: &Vector3<f64>| shape::inertia_mul(&l.inertia, sh.diagonal_inertia, v);
+            moment[i] = inertia(&alpha)
+                + omega.cross(&inertia(&omega))
+                + shape::along_cross(&l.com, sh.com, &f);
+            omega_prev = omega;
+            alpha_prev = alpha;
+            accel_prev = accel;
         }
         // Backward: each link carries what its children need.
         let mut f_child = Vector3::zeros();
@@ -119,13 +154,21 @@ impl SerialChain {
         for i in (0..n).rev() {
             let l = &data[i];
             let (f_c, n_c) = if i + 1 < n {
-                let child = &data[i + 1];
-                (child.kernel.transmit)(child, &rot[i + 1], &(f_child, n_child))
+                let (rc, child) = (&rot[i + 1], &data[i + 1]);
+                let mul = |v: &Vector3<f64>| match child.shape.turn {
+                    Some(t) => t.mul(rc, v),
+                    None => rc * v,
+                };
+                let fc = mul(&f_child);
+                (
+                    fc,
+                    mul(&n_child) + shape::along_cross(&child.origin, child.shape.origin, &fc),
+                )
             } else {
                 (Vector3::zeros(), Vector3::zeros())
             };
-            let f = wrench[i].0 + f_c;
-            let m = wrench[i].1 + n_c;
+            let f = force[i] + f_c;
+            let m = moment[i] + n_c;
             let axis_m = match l.shape.turn {
                 Some(t) => t.axis_dot(&m),
                 None => l.axis.dot(&m),
@@ -293,21 +336,15 @@ fn sym_congruence(r: &Matrix3<f64>, a: &Matrix3<f64>) -> Matrix3<f64> {
     Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
 }
 
-/// Rotation of a link frame in its parent's: `fixed * rot(axis, q)`.
-#[inline]
-pub(crate) fn link_rotation(l: &super::chain::LinkData, q: f64) -> Matrix3<f64> {
-    match (l.shape.turn, l.fixed_is_identity) {
-        (Some(t), _) => t.rotation(q),
-        (None, true) => rotation::axis_angle(&l.axis, q),
-        (None, false) => l.turn(&l.fixed, q),
-    }
-}
-
-/// [`link_rotation`] of every link.
+/// Rotation of each link frame in its parent's: `fixed * rot(axis, q)`.
 #[inline]
 fn link_rotations(data: &[super::chain::LinkData], q: &[f64], rot: &mut [Matrix3<f64>]) {
     for ((l, r), &qi) in data.iter().zip(rot.iter_mut()).zip(q) {
-        *r = link_rotation(l, qi);
+        *r = match (l.shape.turn, l.fixed_is_identity) {
+            (Some(t), _) => t.rotation(qi),
+            (None, true) => rotation::axis_angle(&l.axis, qi),
+            (None, false) => l.turn(&l.fixed, qi),
+        };
     }
 }
 
@@ -322,7 +359,7 @@ mod tests {
     fn general(chain: &SerialChain) -> SerialChain {
         let mut c = chain.clone();
         for l in &mut c.data {
-            l.set_shape(LinkShape::GENERAL);
+            l.shape = LinkShape::GENERAL;
         }
         c
     }

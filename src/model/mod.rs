@@ -7,7 +7,6 @@
 pub mod chain;
 pub mod dynamics;
 pub mod kinematics;
-mod rnea_link;
 mod rotation;
 mod shape;
 

@@ -38,7 +38,7 @@ impl Along {
 
 /// `a x b` where `b` has the shape `along`. Each axis has its own arm with
 /// constant indices, so that the entries stay in registers.
-#[inline(always)]
+#[inline]
 pub fn cross_along(a: &Vector3<f64>, b: &Vector3<f64>, along: Along) -> Vector3<f64> {
     match along {
         Along::Axis(0) => Vector3::new(0.0, a[2] * b[0], -(a[1] * b[0])),
@@ -49,7 +49,7 @@ pub fn cross_along(a: &Vector3<f64>, b: &Vector3<f64>, along: Along) -> Vector3<
 }
 
 /// `b x f` where `b` has the shape `along`.
-#[inline(always)]
+#[inline]
 pub fn along_cross(b: &Vector3<f64>, along: Along, f: &Vector3<f64>) -> Vector3<f64> {
     match along {
         Along::Axis(0) => Vector3::new(0.0, -(b[0] * f[2]), b[0] * f[1]),
@@ -60,7 +60,7 @@ pub fn along_cross(b: &Vector3<f64>, along: Along, f: &Vector3<f64>) -> Vector3<
 }
 
 /// `I v` for an inertia tensor, diagonal or not.
-#[inline(always)]
+#[inline]
 pub fn inertia_mul(inertia: &Matrix3<f64>, diagonal: bool, v: &Vector3<f64>) -> Vector3<f64> {
     if diagonal {
         Vector3::new(
@@ -84,7 +84,7 @@ impl Turn {
     /// as Rodrigues' formula ([`super::rotation::axis_angle`]) gives them
     /// (`c + (1 - c)` on the axis, `c` beside it, `∓ s sign` off it); the
     /// others are zero.
-    #[inline(always)]
+    #[inline]
     pub fn rotation(self, q: f64) -> Matrix3<f64> {
         let (s, c) = q.sin_cos();
         let (kk, ss) = (c + (1.0 - c), s * self.0.sign);
@@ -97,7 +97,7 @@ impl Turn {
 
     /// `E v` for the matrix with entries `e(i, j)`, zero in row and column
     /// `k` but for `E_kk`: [`Self::mul`] with `R`, [`Self::tr_mul`] with `R^T`.
-    #[inline(always)]
+    #[inline]
     fn product(self, e: impl Fn(usize, usize) -> f64, v: &Vector3<f64>) -> Vector3<f64> {
         match self.0.index {
             0 => Vector3::new(
@@ -119,19 +119,19 @@ impl Turn {
     }
 
     /// `R^T v`.
-    #[inline(always)]
+    #[inline]
     pub fn tr_mul(self, r: &Matrix3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
         self.product(|i, j| r[(j, i)], v)
     }
 
     /// `R v`.
-    #[inline(always)]
+    #[inline]
     pub fn mul(self, r: &Matrix3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
         self.product(|i, j| r[(i, j)], v)
     }
 
     /// `axis * x`: the joint's axis scaled.
-    #[inline(always)]
+    #[inline]
     pub fn axis_times(self, x: f64) -> Vector3<f64> {
         let y = self.0.sign * x;
         match self.0.index {
@@ -142,13 +142,13 @@ impl Turn {
     }
 
     /// `w x (axis * x)`, with `spin = axis * x` from [`Self::axis_times`].
-    #[inline(always)]
+    #[inline]
     pub fn cross_axis(self, w: &Vector3<f64>, spin: &Vector3<f64>) -> Vector3<f64> {
         cross_along(w, spin, Along::Axis(self.0.index))
     }
 
     /// `axis . m`.
-    #[inline(always)]
+    #[inline]
     pub fn axis_dot(self, m: &Vector3<f64>) -> f64 {
         self.0.sign * m[self.0.index]
     }
