@@ -73,6 +73,10 @@ impl SerialChain {
     /// and dry friction the nominal model knows (`Link::damping`,
     /// `Link::frictionloss`; zero unless the model says so).
     /// `qd` or `qdd` set to `None` means zero. Slices must have length `dof()`.
+    ///
+    /// On an x86-64 CPU with AVX2 the same code runs compiled for it
+    /// ([`crate::model::vector`]): the same operations in the same order,
+    /// so the same torques bit for bit.
     pub fn rnea_into(
         &self,
         ws: &mut Workspace,
@@ -82,104 +86,117 @@ impl SerialChain {
         with_gravity: bool,
         tau: &mut [f64],
     ) {
-        let n = self.dof();
-        assert!(
-            q.len() == n && tau.len() == n,
-            "rnea_into: slices of length dof()"
-        );
-        let qd = qd.map(|v| &v[..n]);
-        let qdd = qdd.map(|v| &v[..n]);
-        ws.ensure(n);
-        let data = &self.data[..n];
-        let rot = &mut ws.rot[..n];
-        let force = &mut ws.force[..n];
-        let moment = &mut ws.moment[..n];
-        let mut omega_prev = Vector3::zeros();
-        let mut alpha_prev = Vector3::zeros();
-        let mut accel_prev = if with_gravity {
-            -self.gravity()
-        } else {
-            Vector3::zeros()
-        };
-        // The rotations first: they depend on q alone, so their sines and
-        // cosines need not wait for the recursion.
-        link_rotations(data, q, rot);
-        // Forward: velocities and accelerations of each link in its frame, and
-        // the force and moment about its joint that its own motion needs.
-        for i in 0..n {
-            let l = &data[i];
-            let r = &rot[i];
-            let sh = l.shape;
-            let qdi = qd.map_or(0.0, |v| v[i]);
-            let qddi = qdd.map_or(0.0, |v| v[i]);
-            // Parent quantities in this link's frame: R^T v without forming R^T.
-            let tr_mul = |v: &Vector3<f64>| match sh.turn {
-                Some(t) => t.tr_mul(r, v),
-                None => r.tr_mul(v),
-            };
-            let wp = tr_mul(&omega_prev);
-            let (spin, spin_accel, spin_cross) = match sh.turn {
-                Some(t) => {
-                    let spin = t.axis_times(qdi);
-                    (spin, t.axis_times(qddi), t.cross_axis(&wp, &spin))
-                }
-                None => {
-                    let spin = l.axis * qdi;
-                    (spin, l.axis * qddi, wp.cross(&spin))
-                }
-            };
-            let omega = wp + spin;
-            let alpha = tr_mul(&alpha_prev) + spin_accel + spin_cross;
-            let accel = tr_mul(
-                &(accel_prev
-                    + shape::cross_along(&alpha_prev, &l.origin, sh.origin)
-                    + omega_prev.cross(&shape::cross_along(&omega_prev, &l.origin, sh.origin))),
-            );
-            let acom = accel
-                + shape::cross_along(&alpha, &l.com, sh.com)
-                + omega.cross(&shape::cross_along(&omega, &l.com, sh.com));
-            let f = acom * l.mass;
-            force[i] = f;
-            let inertia = |v: &Vector3<f64>| shape::inertia_mul(&l.inertia, sh.diagonal_inertia, v);
-            moment[i] = inertia(&alpha)
-                + omega.cross(&inertia(&omega))
-                + shape::along_cross(&l.com, sh.com, &f);
-            omega_prev = omega;
-            alpha_prev = alpha;
-            accel_prev = accel;
-        }
-        // Backward: each link carries what its children need.
-        let mut f_child = Vector3::zeros();
-        let mut n_child = Vector3::zeros();
-        for i in (0..n).rev() {
-            let l = &data[i];
-            let (f_c, n_c) = if i + 1 < n {
-                let (rc, child) = (&rot[i + 1], &data[i + 1]);
-                let mul = |v: &Vector3<f64>| match child.shape.turn {
-                    Some(t) => t.mul(rc, v),
-                    None => rc * v,
+        // The body is a closure so that `fastest` compiles it twice.
+        super::vector::fastest(
+            #[inline(always)]
+            || {
+                let n = self.dof();
+                assert!(
+                    q.len() == n && tau.len() == n,
+                    "rnea_into: slices of length dof()"
+                );
+                let qd = qd.map(|v| &v[..n]);
+                let qdd = qdd.map(|v| &v[..n]);
+                ws.ensure(n);
+                let data = &self.data[..n];
+                let rot = &mut ws.rot[..n];
+                let force = &mut ws.force[..n];
+                let moment = &mut ws.moment[..n];
+                let mut omega_prev = Vector3::zeros();
+                let mut alpha_prev = Vector3::zeros();
+                let mut accel_prev = if with_gravity {
+                    -self.gravity()
+                } else {
+                    Vector3::zeros()
                 };
-                let fc = mul(&f_child);
-                (
-                    fc,
-                    mul(&n_child) + shape::along_cross(&child.origin, child.shape.origin, &fc),
-                )
-            } else {
-                (Vector3::zeros(), Vector3::zeros())
-            };
-            let f = force[i] + f_c;
-            let m = moment[i] + n_c;
-            let axis_m = match l.shape.turn {
-                Some(t) => t.axis_dot(&m),
-                None => l.axis.dot(&m),
-            };
-            tau[i] = axis_m + qdd.map_or(0.0, |v| l.armature * v[i]);
-            if l.damping != 0.0 || l.frictionloss != 0.0 {
-                tau[i] += qd.map_or(0.0, |v| joint_friction(l.damping, l.frictionloss, v[i]));
-            }
-            f_child = f;
-            n_child = m;
-        }
+                // The rotations first: they depend on q alone, so their sines and
+                // cosines need not wait for the recursion.
+                link_rotations(data, q, rot);
+                // Forward: velocities and accelerations of each link in its frame, and
+                // the force and moment about its joint that its own motion needs.
+                for i in 0..n {
+                    let l = &data[i];
+                    let r = &rot[i];
+                    let sh = l.shape;
+                    let qdi = qd.map_or(0.0, |v| v[i]);
+                    let qddi = qdd.map_or(0.0, |v| v[i]);
+                    // Parent quantities in this link's frame: R^T v without forming R^T.
+                    let tr_mul = |v: &Vector3<f64>| match sh.turn {
+                        Some(t) => t.tr_mul(r, v),
+                        None => r.tr_mul(v),
+                    };
+                    let wp = tr_mul(&omega_prev);
+                    let (spin, spin_accel, spin_cross) = match sh.turn {
+                        Some(t) => {
+                            let spin = t.axis_times(qdi);
+                            (spin, t.axis_times(qddi), t.cross_axis(&wp, &spin))
+                        }
+                        None => {
+                            let spin = l.axis * qdi;
+                            (spin, l.axis * qddi, wp.cross(&spin))
+                        }
+                    };
+                    let omega = wp + spin;
+                    let alpha = tr_mul(&alpha_prev) + spin_accel + spin_cross;
+                    let accel = tr_mul(
+                        &(accel_prev
+                            + shape::cross_along(&alpha_prev, &l.origin, sh.origin)
+                            + omega_prev.cross(&shape::cross_along(
+                                &omega_prev,
+                                &l.origin,
+                                sh.origin,
+                            ))),
+                    );
+                    let acom = accel
+                        + shape::cross_along(&alpha, &l.com, sh.com)
+                        + omega.cross(&shape::cross_along(&omega, &l.com, sh.com));
+                    let f = acom * l.mass;
+                    force[i] = f;
+                    let inertia =
+                        |v: &Vector3<f64>| shape::inertia_mul(&l.inertia, sh.diagonal_inertia, v);
+                    moment[i] = inertia(&alpha)
+                        + omega.cross(&inertia(&omega))
+                        + shape::along_cross(&l.com, sh.com, &f);
+                    omega_prev = omega;
+                    alpha_prev = alpha;
+                    accel_prev = accel;
+                }
+                // Backward: each link carries what its children need.
+                let mut f_child = Vector3::zeros();
+                let mut n_child = Vector3::zeros();
+                for i in (0..n).rev() {
+                    let l = &data[i];
+                    let (f_c, n_c) = if i + 1 < n {
+                        let (rc, child) = (&rot[i + 1], &data[i + 1]);
+                        let mul = |v: &Vector3<f64>| match child.shape.turn {
+                            Some(t) => t.mul(rc, v),
+                            None => rc * v,
+                        };
+                        let fc = mul(&f_child);
+                        (
+                            fc,
+                            mul(&n_child)
+                                + shape::along_cross(&child.origin, child.shape.origin, &fc),
+                        )
+                    } else {
+                        (Vector3::zeros(), Vector3::zeros())
+                    };
+                    let f = force[i] + f_c;
+                    let m = moment[i] + n_c;
+                    let axis_m = match l.shape.turn {
+                        Some(t) => t.axis_dot(&m),
+                        None => l.axis.dot(&m),
+                    };
+                    tau[i] = axis_m + qdd.map_or(0.0, |v| l.armature * v[i]);
+                    if l.damping != 0.0 || l.frictionloss != 0.0 {
+                        tau[i] +=
+                            qd.map_or(0.0, |v| joint_friction(l.damping, l.frictionloss, v[i]));
+                    }
+                    f_child = f;
+                    n_child = m;
+                }
+            },
+        )
     }
 
     /// Inverse dynamics `M(q) qdd + C(q, qd) qd + g(q)`.
@@ -445,6 +462,39 @@ mod tests {
             let chain = SerialChain::new("random", links, [0.0, 0.0, -9.81], [0.0; 3]).unwrap();
             let full = general(&chain);
             prop_assert!(same(&rnea(&chain, &q, &qd, &qdd, gravity), &rnea(&full, &q, &qd, &qdd, gravity)));
+        }
+
+        /// The AVX2 build of the RNEA runs the same operations in the same
+        /// order: the same torques bit for bit (the sign of a zero too), with
+        /// or without rates, accelerations and gravity. Needs a CPU with
+        /// AVX2 (the project's machines have it); says so and passes
+        /// without one.
+        #[test]
+        #[cfg(target_arch = "x86_64")]
+        fn the_avx2_build_of_the_rnea_is_the_baseline_build_bit_for_bit(
+            (links, q, qd, qdd) in prop::collection::vec(link(), 1..8).prop_flat_map(|links| {
+                let n = links.len();
+                (Just(links), joints(n), joints(n), joints(n))
+            }),
+            gravity in prop::bool::ANY,
+            rates in prop::bool::ANY,
+            accelerations in prop::bool::ANY,
+        ) {
+            if !crate::model::vector::has_avx2() {
+                eprintln!("no AVX2 on this CPU: the AVX2 build is never run here");
+                return Ok(());
+            }
+            let chain = SerialChain::new("random", links, [0.0, 0.0, -9.81], [0.0; 3]).unwrap();
+            let n = chain.dof();
+            let (qd, qdd) = (rates.then_some(&qd[..]), accelerations.then_some(&qdd[..]));
+            let (mut base, mut avx2) = (vec![0.0; n], vec![0.0; n]);
+            let mut ws = Workspace::new(n);
+            crate::model::vector::use_avx2(false);
+            chain.rnea_into(&mut ws, &q, qd, qdd, gravity, &mut base);
+            crate::model::vector::use_avx2(true);
+            chain.rnea_into(&mut ws, &q, qd, qdd, gravity, &mut avx2);
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            prop_assert_eq!(bits(&base), bits(&avx2));
         }
 
         #[test]

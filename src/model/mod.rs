@@ -9,6 +9,7 @@ pub mod dynamics;
 pub mod kinematics;
 mod rotation;
 mod shape;
+pub(crate) mod vector;
 
 pub use chain::{Link, SerialChain};
 pub use dynamics::Workspace;
