@@ -75,7 +75,7 @@ impl SerialChain {
     /// `qd` or `qdd` set to `None` means zero. Slices must have length `dof()`.
     ///
     /// On an x86-64 CPU with AVX2 the same code runs compiled for it
-    /// ([`crate::model::vector`]): the same operations in the same order,
+    /// (`src/model/vector.rs`): the same operations in the same order,
     /// so the same torques bit for bit.
     pub fn rnea_into(
         &self,
