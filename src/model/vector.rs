@@ -10,12 +10,12 @@
 
 /// The tests' switch: cleared by [`use_avx2`]`(false)`, the baseline
 /// build runs on this CPU too.
-#[cfg(test)]
+#[cfg(all(test, target_arch = "x86_64"))]
 static AVX2_WANTED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(true);
 
 /// Whether [`fastest`] may take the AVX2 build (tests only: they run both
 /// builds on the same CPU).
-#[cfg(test)]
+#[cfg(all(test, target_arch = "x86_64"))]
 pub fn use_avx2(wanted: bool) {
     AVX2_WANTED.store(wanted, std::sync::atomic::Ordering::Relaxed);
 }
