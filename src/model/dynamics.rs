@@ -86,6 +86,10 @@ impl SerialChain {
         with_gravity: bool,
         tau: &mut [f64],
     ) {
+        #[cfg(feature = "instep-floor")]
+        if super::tap::replayed(tau) {
+            return;
+        }
         // The body is a closure so that `fastest` compiles it twice.
         super::vector::fastest(
             #[inline(always)]
@@ -196,7 +200,9 @@ impl SerialChain {
                     n_child = m;
                 }
             },
-        )
+        );
+        #[cfg(feature = "instep-floor")]
+        super::tap::recorded(tau);
     }
 
     /// Inverse dynamics `M(q) qdd + C(q, qd) qd + g(q)`.

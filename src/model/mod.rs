@@ -9,6 +9,8 @@ pub mod dynamics;
 pub mod kinematics;
 mod rotation;
 mod shape;
+#[cfg(feature = "instep-floor")]
+pub mod tap;
 pub(crate) mod vector;
 
 pub use chain::{Link, SerialChain};

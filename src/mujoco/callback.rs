@@ -314,7 +314,7 @@ fn refill(cache: &mut Cache, gen: u64) {
     cache.generation = gen;
     #[cfg(feature = "instep-floor")]
     {
-        cache.floor = super::floor::Floor::from_env();
+        cache.floor = super::floor::Floor::installed();
     }
     cache.tau = vec![0.0; n];
     cache.applied = vec![0.0; n];
@@ -390,7 +390,7 @@ unsafe fn step_one(cache: &mut Cache, io: &StepIo) -> Call {
         return Call::Done;
     }
     #[cfg(feature = "instep-floor")]
-    if let Some(mode) = floor.filter(|&f| f != super::floor::Floor::State) {
+    if let Some(mode) = floor.filter(|f| f.is_layer()) {
         let lp = &mut HeldLoop::of(&mut loops[k], &reg.slots[k]).closed_loop;
         q.copy_from_slice(std::slice::from_raw_parts(io.qpos, n));
         qd.copy_from_slice(std::slice::from_raw_parts(io.qvel, n));

@@ -13,6 +13,10 @@
 //!   in userdata (save, restore, repeat) or its online metrics.
 //! - `state`: the real callback without its online metrics (they stay
 //!   zero).
+//! - `record_rnea`: the real callback, recording the nominal model's RNEA
+//!   torques ([`crate::model::tap`]).
+//! - `free_rnea`: the real callback with those torques replayed, not
+//!   computed: what the step would cost with an RNEA that cost nothing.
 //!
 //! Unset (or anything else): the real callback. Each mode keeps one
 //! thread's loop for the whole installation, so it is meant for one
@@ -35,6 +39,10 @@ pub enum Floor {
     /// The real callback without its online metrics (not a [`Floor::step`]:
     /// the callback's own path).
     State,
+    /// The real callback, recording the RNEA's torques.
+    RecordRnea,
+    /// The real callback, the RNEA's torques replayed.
+    FreeRnea,
 }
 
 impl Floor {
@@ -46,8 +54,30 @@ impl Floor {
             "law" => Some(Floor::Law),
             "loop" => Some(Floor::Loop),
             "state" => Some(Floor::State),
+            "record_rnea" => Some(Floor::RecordRnea),
+            "free_rnea" => Some(Floor::FreeRnea),
             _ => None,
         }
+    }
+
+    /// The mode read at an installation, with the RNEA's tape set for it
+    /// (recording, replaying, or neither).
+    pub fn installed() -> Option<Floor> {
+        let mode = Floor::from_env();
+        match mode {
+            Some(Floor::RecordRnea) => crate::model::tap::record(),
+            Some(Floor::FreeRnea) => {
+                crate::model::tap::replay();
+            }
+            _ => crate::model::tap::off(),
+        }
+        mode
+    }
+
+    /// Whether the callback takes [`Floor::step`] (a layer below the real
+    /// path) rather than its own path.
+    pub fn is_layer(self) -> bool {
+        matches!(self, Floor::Empty | Floor::Plant | Floor::Law | Floor::Loop)
     }
 
     /// One call in this mode; `false` if the loop refused the step.
@@ -60,7 +90,7 @@ impl Floor {
         tau: &mut [f64],
         applied: &mut [f64],
     ) -> bool {
-        if matches!(self, Floor::Loop | Floor::State) {
+        if !matches!(self, Floor::Empty | Floor::Plant | Floor::Law) {
             return lp.step(t, q, qd, tau, applied).is_ok();
         }
         let (reference, effects, controller, [qr, qdr, qddr]) = lp.floor_parts();
