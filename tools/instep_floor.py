@@ -20,13 +20,17 @@ reference and disturbance tabulated, 1 ms) with each callback:
 - ``loop``: ``ClosedLoop::step`` whole, without the in-step layer (state
   in userdata, online metrics);
 - ``state``: the real callback without its online metrics;
-- ``full``: the real callback (the bench's ``native closed loop`` row).
+- ``full``: the real callback (the bench's ``native closed loop`` row);
+- ``free_rnea``: the real callback with the nominal model's RNEA torques
+  replayed from a recording (``src/model/tap.rs``; the ``record_rnea``
+  episode run once before the rounds), not computed: the step with an RNEA
+  that cost nothing but a copy, the bound for any faster inverse dynamics.
 
 Each round runs every mode for a whole episode of ``--steps`` steps, the
 order reversed every other round; a mode's ratio is the median over rounds
 of its time over the same round's bare time (and the ratio of the minima).
-``law``, ``loop``, ``state`` and ``full`` must end in the same qpos and qvel bit for
-bit (the same torques), and every mode must run its callback at every step;
+``law``, ``loop``, ``state``, ``full``, ``record_rnea`` and ``free_rnea`` must end in the
+same qpos and qvel bit for bit (the same torques), and every mode must run its callback at every step;
 the run stops otherwise. Writes the JSON to ``--out`` (atomically) and
 prints the table. ``--combine`` reads several such runs and writes, per
 mode, each run's paired median ratio, their median, and what each mode
@@ -51,9 +55,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 WORK = ROOT / "target" / "instep-floor"
 #: The modes in the order of the layers each adds.
-MODES = ("bare", "empty", "plant", "law", "loop", "state", "full")
+MODES = ("bare", "empty", "plant", "law", "loop", "state", "full", "free_rnea")
 #: The modes whose callback computes the same torques.
-SAME_TORQUES = ("law", "loop", "state", "full")
+SAME_TORQUES = ("law", "loop", "state", "full", "record_rnea", "free_rnea")
 
 
 def summarise(times: dict[str, list[float]], steps: int) -> dict:
@@ -191,7 +195,7 @@ def measure(steps: int, rounds: int) -> dict:
         return elapsed, digest()
 
     times: dict[str, list[float]] = {m: [] for m in MODES}
-    digests: dict[str, str] = {}
+    digests: dict[str, str] = {"record_rnea": one("record_rnea")[1]}
     for r in range(rounds):
         for mode in (MODES if r % 2 == 0 else MODES[::-1]):
             el, h = one(mode)
