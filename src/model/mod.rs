@@ -6,6 +6,8 @@
 
 pub mod chain;
 pub mod dynamics;
+#[cfg(any(test, feature = "instep-floor"))]
+pub mod elbow;
 pub mod kinematics;
 mod rotation;
 mod shape;
