@@ -24,7 +24,11 @@ reference and disturbance tabulated, 1 ms) with each callback:
 - ``free_rnea``: the real callback with the nominal model's RNEA torques
   replayed from a recording (``src/model/tap.rs``; the ``record_rnea``
   episode run once before the rounds), not computed: the step with an RNEA
-  that cost nothing but a copy, the bound for any faster inverse dynamics.
+  that cost nothing but a copy, the bound for any faster inverse dynamics;
+- ``closed_form``: the real callback with the elbow arm's closed-form
+  inverse dynamics (``src/model/elbow.rs``) in the RNEA's place. It rounds
+  differently, so it ends in another state: the run writes how far its
+  final qpos and qvel are from ``full``'s.
 
 Each round runs every mode for a whole episode of ``--steps`` steps, the
 order reversed every other round; a mode's ratio is the median over rounds
@@ -55,7 +59,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 WORK = ROOT / "target" / "instep-floor"
 #: The modes in the order of the layers each adds.
-MODES = ("bare", "empty", "plant", "law", "loop", "state", "full", "free_rnea")
+MODES = ("bare", "empty", "plant", "law", "loop", "state", "full", "free_rnea", "closed_form")
 #: The modes whose callback computes the same torques.
 SAME_TORQUES = ("law", "loop", "state", "full", "record_rnea", "free_rnea")
 
@@ -170,9 +174,14 @@ def measure(steps: int, rounds: int) -> dict:
     header = layout(n)["header"]
     b = mjbatch.Batch(model, 1, nthread=1)
 
+    finals: dict[str, np.ndarray] = {}
+
     def digest() -> str:
-        return hashlib.sha256(np.asarray(b.bind("qpos")).tobytes()
-                              + np.asarray(b.bind("qvel")).tobytes()).hexdigest()
+        state = np.concatenate([np.asarray(b.bind("qpos")).ravel(), np.asarray(b.bind("qvel")).ravel()])
+        h = hashlib.sha256(np.asarray(b.bind("qpos")).tobytes()
+                           + np.asarray(b.bind("qvel")).tobytes()).hexdigest()
+        finals.setdefault(h, state.copy())
+        return h
 
     def one(mode: str) -> tuple[float, str]:
         if mode == "bare":
@@ -205,6 +214,8 @@ def measure(steps: int, rounds: int) -> dict:
         print(f"round {r + 1}/{rounds}", file=sys.stderr, flush=True)
     if len({digests[m] for m in SAME_TORQUES}) != 1:
         raise SystemExit(f"the modes {SAME_TORQUES} ended in different states: {digests}")
+    full = finals[digests["full"]]
+    apart = {m: float(np.max(np.abs(finals[h] - full))) for m, h in digests.items() if m not in ("bare", "empty", "plant")}
     return {
         "what": "the in-step ratio's floor: mujoco.batch of one simulation (python -m prescribed bench's case), "
                 "whole episodes with callbacks that do less (src/mujoco/floor.rs), interleaved rounds",
@@ -214,6 +225,7 @@ def measure(steps: int, rounds: int) -> dict:
         "mujoco": mujoco.__version__,
         "machine": {"cpus": os.cpu_count(), "uname": " ".join(os.uname())},
         "final_state_sha256": digests,
+        "final_state_max_abs_diff_from_full": apart,
         "modes": summarise(times, steps),
         "seconds": times,
     }

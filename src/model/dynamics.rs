@@ -87,7 +87,7 @@ impl SerialChain {
         tau: &mut [f64],
     ) {
         #[cfg(feature = "instep-floor")]
-        if super::tap::replayed(tau) {
+        if super::tap::replaced(self, q, qd, qdd, with_gravity, tau) {
             return;
         }
         // The body is a closure so that `fastest` compiles it twice.

@@ -17,6 +17,9 @@
 //!   torques ([`crate::model::tap`]).
 //! - `free_rnea`: the real callback with those torques replayed, not
 //!   computed: what the step would cost with an RNEA that cost nothing.
+//! - `closed_form`: the real callback with the elbow arm's closed form
+//!   ([`crate::model::elbow`]) in the nominal RNEA's place: other roundings,
+//!   so another trajectory.
 //!
 //! Unset (or anything else): the real callback. Each mode keeps one
 //! thread's loop for the whole installation, so it is meant for one
@@ -43,6 +46,8 @@ pub enum Floor {
     RecordRnea,
     /// The real callback, the RNEA's torques replayed.
     FreeRnea,
+    /// The real callback, the RNEA replaced by the elbow arm's closed form.
+    ClosedForm,
 }
 
 impl Floor {
@@ -56,12 +61,13 @@ impl Floor {
             "state" => Some(Floor::State),
             "record_rnea" => Some(Floor::RecordRnea),
             "free_rnea" => Some(Floor::FreeRnea),
+            "closed_form" => Some(Floor::ClosedForm),
             _ => None,
         }
     }
 
     /// The mode read at an installation, with the RNEA's tape set for it
-    /// (recording, replaying, or neither).
+    /// (recording, replaying, the closed form, or none of them).
     pub fn installed() -> Option<Floor> {
         let mode = Floor::from_env();
         match mode {
@@ -69,6 +75,7 @@ impl Floor {
             Some(Floor::FreeRnea) => {
                 crate::model::tap::replay();
             }
+            Some(Floor::ClosedForm) => crate::model::tap::closed_form(),
             _ => crate::model::tap::off(),
         }
         mode
