@@ -94,6 +94,13 @@ fn bench_controller(c: &mut Criterion, name: &str, mut controller: Box<dyn Contr
 }
 
 fn controllers(c: &mut Criterion) {
+    // The floor build's closed form in the RNEA's place, for every bench of
+    // this run (docs/speed.md, "A closed form"; `tools/ab_criterion.py
+    // --after-env`).
+    #[cfg(feature = "instep-floor")]
+    if std::env::var("PRESCRIBED_FLOOR").as_deref() == Ok("closed_form") {
+        prescribed::model::tap::closed_form();
+    }
     let arm = Arc::new(SerialChain::default_arm());
     bench_controller(
         c,

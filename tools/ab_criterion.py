@@ -4,7 +4,8 @@ bench binaries, run in interleaved rounds on the same machine, and
 optionally each controller's step counted in instructions by callgrind.
 
     python tools/ab_criterion.py BEFORE AFTER [--rounds 5] [--filter REGEX]
-        [--callgrind] [--work DIR] [--out FILE.json]
+        [--callgrind] [--features F] [--after-env VAR=VALUE] [--work DIR]
+        [--out FILE.json]
 
 Each commit is checked out into ``DIR/src-<sha>`` (``git worktree add
 --detach``) and its benches are built there into ``DIR/target-<sha>``
@@ -24,6 +25,12 @@ With ``--callgrind`` each controller bench (one that calls
 ``torque_into`` per call, less what the binary's set-up spends in it (a run
 that matches no bench). Instruction counts do not depend on the machine's
 load; they are not time either (docs/speed.md, "The caches, simulated").
+
+``--features`` builds both with those cargo features; ``--after-env`` sets
+a variable for the after build's runs only, so ``HEAD HEAD --features
+python,instep-floor --after-env PRESCRIBED_FLOOR=closed_form`` times one
+binary with the elbow arm's closed form in the RNEA's place against itself
+without (``benches/controller_step.rs``; docs/speed.md, "A closed form").
 
 Writes the JSON to ``--out`` (atomically) and prints the table. Nothing here
 is run by the test suite (speed is never asserted in tests); the parsing is
@@ -61,14 +68,18 @@ def resolve(rev: str) -> str:
                 capture_output=True).stdout.strip()
 
 
-def build(sha: str, work: Path) -> dict[str, Path]:
-    """The bench binaries of commit ``sha``, built in its own worktree and target folder."""
+def build(sha: str, work: Path, features: str = "") -> dict[str, Path]:
+    """The bench binaries of commit ``sha`` (with cargo ``features``), built in
+    its own worktree and target folder."""
     src = work / f"src-{sha[:12]}"
     if not src.exists():
         _run(["git", "-C", str(ROOT), "worktree", "prune"], capture_output=True)
         _run(["git", "-C", str(ROOT), "worktree", "add", "--detach", str(src), sha], capture_output=True)
-    env = dict(os.environ, CARGO_TARGET_DIR=str(work / f"target-{sha[:12]}"))
+    tag = f"-{features.replace(',', '-')}" if features else ""
+    env = dict(os.environ, CARGO_TARGET_DIR=str(work / f"target-{sha[:12]}{tag}"))
     cmd = ["cargo", "bench", "--no-run", "--message-format=json"]
+    if features:
+        cmd += ["--features", features]
     for b in BINARIES:
         cmd += ["--bench", b]
     print(f"building {sha[:12]} ...", file=sys.stderr, flush=True)
@@ -155,15 +166,24 @@ def main() -> int:
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--filter", default="", help="run only the benches matching this regex (criterion's filter)")
     ap.add_argument("--callgrind", action="store_true", help="also count each controller step's instructions")
+    ap.add_argument("--features", default="", help="cargo features of both builds")
+    ap.add_argument("--after-env", action="append", default=[], metavar="VAR=VALUE",
+                    help="an environment variable of the after build's runs only (repeatable)")
     ap.add_argument("--work", default=str(ROOT / "target" / "ab"), help="worktrees, builds and criterion files")
     ap.add_argument("--out", help="the JSON file (default: WORK/ab-<before>-<after>.json)")
     args = ap.parse_args()
     if args.rounds < 1:
         ap.error("--rounds must be >= 1")
+    after_env = {}
+    for item in args.after_env:
+        var, eq, value = item.partition("=")
+        if not eq or not var:
+            ap.error(f"--after-env takes VAR=VALUE, not {item!r}")
+        after_env[var] = value
     work = Path(args.work).resolve()
     work.mkdir(parents=True, exist_ok=True)
     shas = {"before": resolve(args.before), "after": resolve(args.after)}
-    exes = {w: build(sha, work) for w, sha in shas.items()}
+    exes = {w: build(sha, work, args.features) for w, sha in shas.items()}
     run_id = f"{shas['before'][:12]}-{shas['after'][:12]}"
     rounds: dict[str, list] = {"before": [], "after": []}
     for k in range(args.rounds):
@@ -172,7 +192,7 @@ def main() -> int:
             got = {}
             for b in BINARIES:
                 home = work / "criterion" / run_id / f"r{k + 1}-{w}-{b}"
-                env = dict(os.environ, CRITERION_HOME=str(home))
+                env = dict(os.environ, CRITERION_HOME=str(home), **(after_env if w == "after" else {}))
                 cmd = [str(exes[w][b]), "--bench", *CRITERION_ARGS]
                 if args.filter:
                     cmd.insert(2, args.filter)
@@ -182,9 +202,13 @@ def main() -> int:
         print(f"round {k + 1}/{args.rounds} done", file=sys.stderr, flush=True)
     result: dict = {
         "what": f"criterion A/B: controller_step and baseline_step bench binaries of {shas['before'][:12]} (before) "
-                f"and {shas['after'][:12]} (after), {args.rounds} interleaved rounds (order alternating)",
+                f"and {shas['after'][:12]} (after), {args.rounds} interleaved rounds (order alternating)"
+                + (f", features {args.features}" if args.features else "")
+                + (f", the after runs with {after_env}" if after_env else ""),
         "command": "python tools/ab_criterion.py " + " ".join(sys.argv[1:]),
         "commits": shas,
+        "features": args.features,
+        "after_env": after_env,
         "criterion_args": CRITERION_ARGS,
         "units": "ns, criterion's median per call in each round; the minimum over rounds is the figure to read "
                  "on a shared machine",
