@@ -4,8 +4,8 @@ bench binaries, run in interleaved rounds on the same machine, and
 optionally each controller's step counted in instructions by callgrind.
 
     python tools/ab_criterion.py BEFORE AFTER [--rounds 5] [--filter REGEX]
-        [--callgrind] [--features F] [--after-env VAR=VALUE] [--work DIR]
-        [--out FILE.json]
+        [--callgrind] [--features F] [--after-features F]
+        [--after-env VAR=VALUE] [--work DIR] [--out FILE.json]
 
 Each commit is checked out into ``DIR/src-<sha>`` (``git worktree add
 --detach``) and its benches are built there into ``DIR/target-<sha>``
@@ -26,8 +26,9 @@ With ``--callgrind`` each controller bench (one that calls
 that matches no bench). Instruction counts do not depend on the machine's
 load; they are not time either (docs/speed.md, "The caches, simulated").
 
-``--features`` builds both with those cargo features; ``--after-env`` sets
-a variable for the after build's runs only, so ``HEAD HEAD --features
+``--features`` builds both with those cargo features (``--after-features``
+the after build with others); ``--after-env`` sets a variable for the after
+build's runs only, so ``HEAD HEAD --features
 python,instep-floor --after-env PRESCRIBED_FLOOR=closed_form`` times one
 binary with the elbow arm's closed form in the RNEA's place against itself
 without (``benches/controller_step.rs``; docs/speed.md, "A closed form").
@@ -167,6 +168,7 @@ def main() -> int:
     ap.add_argument("--filter", default="", help="run only the benches matching this regex (criterion's filter)")
     ap.add_argument("--callgrind", action="store_true", help="also count each controller step's instructions")
     ap.add_argument("--features", default="", help="cargo features of both builds")
+    ap.add_argument("--after-features", help="cargo features of the after build (default: --features)")
     ap.add_argument("--after-env", action="append", default=[], metavar="VAR=VALUE",
                     help="an environment variable of the after build's runs only (repeatable)")
     ap.add_argument("--work", default=str(ROOT / "target" / "ab"), help="worktrees, builds and criterion files")
@@ -183,7 +185,9 @@ def main() -> int:
     work = Path(args.work).resolve()
     work.mkdir(parents=True, exist_ok=True)
     shas = {"before": resolve(args.before), "after": resolve(args.after)}
-    exes = {w: build(sha, work, args.features) for w, sha in shas.items()}
+    features = {"before": args.features,
+                "after": args.features if args.after_features is None else args.after_features}
+    exes = {w: build(sha, work, features[w]) for w, sha in shas.items()}
     run_id = f"{shas['before'][:12]}-{shas['after'][:12]}"
     rounds: dict[str, list] = {"before": [], "after": []}
     for k in range(args.rounds):
@@ -203,11 +207,11 @@ def main() -> int:
     result: dict = {
         "what": f"criterion A/B: controller_step and baseline_step bench binaries of {shas['before'][:12]} (before) "
                 f"and {shas['after'][:12]} (after), {args.rounds} interleaved rounds (order alternating)"
-                + (f", features {args.features}" if args.features else "")
+                + "".join(f", {w} built with features {f}" for w, f in features.items() if f)
                 + (f", the after runs with {after_env}" if after_env else ""),
         "command": "python tools/ab_criterion.py " + " ".join(sys.argv[1:]),
         "commits": shas,
-        "features": args.features,
+        "features": features,
         "after_env": after_env,
         "criterion_args": CRITERION_ARGS,
         "units": "ns, criterion's median per call in each round; the minimum over rounds is the figure to read "
